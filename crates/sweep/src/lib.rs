@@ -1,0 +1,2 @@
+//! The wheelrail pipeline: rough contact → load sharing → fitted laws → nonlinear dynamics.
+#![warn(missing_docs)]
