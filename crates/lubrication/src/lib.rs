@@ -1,2 +1,52 @@
-//! Mixed lubrication with load sharing between the liquid film and the asperities (MODEL.md §3–§4).
+//! Mixed lubrication with load sharing between the liquid film and the asperities of a rough
+//! line contact (MODEL.md §3), and the interface characteristics built on it (MODEL.md §4).
+//!
+//! # Load sharing (Johnson, Greenwood & Poon; Gelinck & Schipper)
+//!
+//! A total load F on a line contact of reduced radius R and length L is shared: the liquid carries
+//! F/γ1 and the asperities F/γ2, with 1/γ1 + 1/γ2 = 1. Two relations fix γ1 and the central film
+//! thickness h:
+//!
+//! * the liquid side (Moes' line-contact formula evaluated for the load F/γ1 on a body of modulus
+//!   E'/γ1), in Moes' groups W = F/(E'RL), U = μ0 u/(E'R), G = κE', M = W(2U)^{−1/2},
+//!   L_m = G(2U)^{1/4}:
+//!
+//!   s = (7 + 8 exp(−2 γ1^{−2/5} H_EI/H_RI))/5,
+//!   H_c = γ1^{1/2} [γ1^{s/2} (H_RI^{7/3} + γ1^{−14/15} H_EI^{7/3})^{3s/7}
+//!         + γ1^{−s/2} (H_RP^{−7/2} + H_EP^{−7/2})^{−2s/7}]^{1/s},   h = R (2U)^{1/2} H_c;
+//!
+//! * the asperity side: the Gelinck–Schipper central pressure of a rough line contact carrying
+//!   F/γ2, p_c = (1/γ2) p_H [1 + (a1 n̄^{a2} σ̄^{a3} W^{a2−a3})^{a4}]^{1/a4} with n̄ = γ2 η β^{1/2}
+//!   R^{3/2}, σ̄ = σ_s/R and p_H = (F E'/(2πRL))^{1/2}, equals the Greenwood–Williamson pressure
+//!   p_GW = (2/3) η E' β^{1/2} σ_s^{3/2} F_{3/2}((h − y_s)/σ_s) at that film thickness.
+//!
+//! [`LubricatedContact::load_share`] solves p_c = p_GW for x = ln(γ1 − 1) on [−60, 60] with
+//! argmin's Brent root finder. When p_c ≥ p_GW already at x = −60 the liquid carries everything
+//! (the full-film limit: γ1 = 1, γ2 = ∞, h is Moes' smooth-surface film).
+//!
+//! ```
+//! use wheelrail_contact::{AsperityField, RoughSurface, equivalent_modulus};
+//! use wheelrail_lubrication::{LoadShareSettings, LubricatedContact, MediumPreset};
+//!
+//! # fn main() -> Result<(), wheelrail_lubrication::LubricationError> {
+//! let surface = RoughSurface::new(0.4e-6, 1.0e10, 20e-6)?;
+//! let field = AsperityField::new(surface, equivalent_modulus(2.06e11, 0.3, 2.06e11, 0.3)?, 0.01)?;
+//! let contact =
+//!     LubricatedContact::new(field, 0.43, 0.015, MediumPreset::Water.medium(), 200.0 / 3.6)?;
+//! let share = contact.load_share(141_391.53, &LoadShareSettings::default())?;
+//! assert!((share.fluid_load_ratio + share.asperity_load_ratio - 1.0).abs() < 1e-15);
+//! # Ok(()) }
+//! ```
+//!
+//! The crate does no I/O; every failure is a [`LubricationError`].
 #![warn(missing_docs)]
+
+mod error;
+mod film;
+mod loadshare;
+mod medium;
+
+pub use error::LubricationError;
+pub use film::{MoesGroups, MoesInputs, moes_film_thickness_m};
+pub use loadshare::{GELINCK_SCHIPPER, LoadShare, LoadShareSettings, LubricatedContact};
+pub use medium::{Medium, MediumPreset};

@@ -1,0 +1,73 @@
+//! Errors of the lubrication crate.
+
+use wheelrail_contact::ContactError;
+
+/// Why a load-sharing solve or a characteristic curve could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum LubricationError {
+    /// A parameter is outside its physical range.
+    #[error("{field} = {value:e}: {reason}")]
+    InvalidInput {
+        /// Name of the parameter (with its unit).
+        field: &'static str,
+        /// The value given.
+        value: f64,
+        /// Why it is rejected.
+        reason: &'static str,
+    },
+    /// An invalid rough-surface or asperity-field input.
+    #[error(transparent)]
+    Contact(#[from] ContactError),
+    /// The balance p_c − p_GW has the same (negative) sign at both ends of the bracket in
+    /// x = ln(γ1 − 1): the asperities cannot carry the load even when the liquid carries nothing.
+    #[error(
+        "no load-sharing root for load {load_n:e} N: p_c - p_GW is {residual_low_pa:e} Pa at \
+         x = {x_low} and {residual_high_pa:e} Pa at x = {x_high} (x = ln(gamma1 - 1))"
+    )]
+    NotBracketed {
+        /// The total load (N).
+        load_n: f64,
+        /// Lower end of the bracket in x.
+        x_low: f64,
+        /// Upper end of the bracket in x.
+        x_high: f64,
+        /// p_c − p_GW at `x_low` (Pa).
+        residual_low_pa: f64,
+        /// p_c − p_GW at `x_high` (Pa).
+        residual_high_pa: f64,
+    },
+    /// The root finder stopped before reaching its tolerance.
+    #[error(
+        "load-sharing solve for load {load_n:e} N did not converge in {iterations} iterations \
+         (last residual {residual:e} of p_H)"
+    )]
+    NotConverged {
+        /// The total load (N).
+        load_n: f64,
+        /// Iterations performed.
+        iterations: u64,
+        /// Last residual (p_c − p_GW)/p_H.
+        residual: f64,
+    },
+    /// The root finder reported an internal error (its message).
+    #[error("load-sharing root finder failed for load {load_n:e} N: {message}")]
+    RootFinder {
+        /// The total load (N).
+        load_n: f64,
+        /// The root finder's message.
+        message: String,
+    },
+    /// A characteristic-curve window is empty or inverted, or has too few points.
+    #[error("load window [{low_n:e}, {high_n:e}] N with {points} points: {reason}")]
+    InvalidWindow {
+        /// Lower load (N).
+        low_n: f64,
+        /// Upper load (N).
+        high_n: f64,
+        /// Number of points requested.
+        points: usize,
+        /// Why it is rejected.
+        reason: &'static str,
+    },
+}
