@@ -7,13 +7,16 @@
 //! F/γ1 and the asperities F/γ2, with 1/γ1 + 1/γ2 = 1. Two relations fix γ1 and the central film
 //! thickness h:
 //!
-//! * the liquid side (Moes' line-contact formula evaluated for the load F/γ1 on a body of modulus
-//!   E'/γ1), in Moes' groups W = F/(E'RL), U = μ0 u/(E'R), G = κE', M = W(2U)^{−1/2},
-//!   L_m = G(2U)^{1/4}:
+//! * the liquid side: Moes' line-contact formula evaluated for the load F/γ1 on a body of modulus
+//!   E'/γ1, in Moes' groups W = F/(E'RL), U = μ0 u/(E'R), G = κE', M = W(2U)^{−1/2},
+//!   L_m = G(2U)^{1/4}, which gives
 //!
-//!   s = (7 + 8 exp(−2 γ1^{−2/5} H_EI/H_RI))/5,
-//!   H_c = γ1^{1/2} [γ1^{s/2} (H_RI^{7/3} + γ1^{−14/15} H_EI^{7/3})^{3s/7}
-//!         + γ1^{−s/2} (H_RP^{−7/2} + H_EP^{−7/2})^{−2s/7}]^{1/s},   h = R (2U)^{1/2} H_c;
+//!   ```text
+//!   s   = (7 + 8 exp(−2 γ1^{−2/5} H_EI/H_RI)) / 5
+//!   H_c = γ1^{1/2} [ γ1^{s/2} (H_RI^{7/3} + γ1^{−14/15} H_EI^{7/3})^{3s/7}
+//!                  + γ1^{−s/2} (H_RP^{−7/2} + H_EP^{−7/2})^{−2s/7} ]^{1/s}
+//!   h   = R (2U)^{1/2} H_c
+//!   ```
 //!
 //! * the asperity side: the Gelinck–Schipper central pressure of a rough line contact carrying
 //!   F/γ2, p_c = (1/γ2) p_H [1 + (a1 n̄^{a2} σ̄^{a3} W^{a2−a3})^{a4}]^{1/a4} with n̄ = γ2 η β^{1/2}
