@@ -1,2 +1,28 @@
 //! The wheelrail pipeline: rough contact → load sharing → fitted laws → nonlinear dynamics.
+//!
+//! This crate composes the core crates behind a stable API: a [`Scenario`] holds every input of
+//! MODEL.md §1 in the units users think in (µm, km/h, kN, t), converts them once to SI and
+//! validates them, naming the offending key; the functions of this crate run the steps of the
+//! pipeline on it and return typed, serialisable reports. The `wheelrail` binary is a thin
+//! command line over them.
+//!
+//! ```
+//! use wheelrail_sweep::{Scenario, load_share};
+//!
+//! let mut scenario = Scenario::default(); // MODEL.md §1: σ = 0.4 µm, 200 km/h, water, W_s
+//! scenario.surface.sigma_um = 0.3;
+//! let report = load_share(&scenario).unwrap();
+//! assert!(report.share.fluid_load_ratio > 0.5);
+//! ```
 #![warn(missing_docs)]
+
+mod error;
+mod report;
+pub mod scenario;
+
+pub use error::SweepError;
+pub use report::{LoadShareReport, ScenarioSummary, load_share, load_share_grid};
+pub use scenario::{
+    CustomMedium, GeometrySpec, MaterialsSpec, MediumSpec, OperationSpec, Scenario, SurfaceSpec,
+    VehicleSpec,
+};

@@ -1,0 +1,129 @@
+//! The scenario flags shared by the subcommands, and the help text's defaults.
+//!
+//! Each flag is named after a scenario key (`--sigma-um` ↔ `surface.sigma_um`); its default is
+//! read from `Scenario::default()` when the help is built, so defaults are written once, in the
+//! library.
+
+use clap::Args;
+use wheelrail_lubrication::MediumPreset;
+use wheelrail_sweep::{MediumSpec, Scenario};
+
+/// Flags that override the MODEL.md §1 scenario.
+#[derive(Args, Debug, Clone, Default)]
+pub struct ScenarioArgs {
+    /// RMS roughness σ of the surface heights, µm.
+    #[arg(long, value_name = "UM", allow_negative_numbers = true)]
+    pub sigma_um: Option<f64>,
+    /// Running speed u (mean surface velocity in pure rolling), km/h.
+    #[arg(long, value_name = "KMH", allow_negative_numbers = true)]
+    pub speed_kmh: Option<f64>,
+    /// Liquid at the interface: water, leaf-juice or oil (MODEL.md §1 properties).
+    #[arg(long, value_name = "MEDIUM", value_parser = parse_medium)]
+    pub medium: Option<MediumPreset>,
+    /// Total normal load of a single solve, kN. [default: the static load W_s = m g + P0 g]
+    #[arg(long, value_name = "KN", allow_negative_numbers = true)]
+    pub load_kn: Option<f64>,
+    /// Asperity (summit) density η, per m² (not published: chosen).
+    #[arg(long, value_name = "PER_M2", allow_negative_numbers = true)]
+    pub asperity_density_per_m2: Option<f64>,
+    /// Asperity summit radius β, µm (not published: chosen).
+    #[arg(long, value_name = "UM", allow_negative_numbers = true)]
+    pub asperity_radius_um: Option<f64>,
+    /// Length L of the equivalent line contact, m (not published: chosen).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub contact_length_m: Option<f64>,
+    /// Wheel radius R (reduced radius; the rail is a plane), m.
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub wheel_radius_m: Option<f64>,
+    /// Nominal area A_n of the asperity field, m².
+    #[arg(long, value_name = "M2", allow_negative_numbers = true)]
+    pub nominal_area_m2: Option<f64>,
+    /// Wheel(set) mass m, kg.
+    #[arg(long, value_name = "KG", allow_negative_numbers = true)]
+    pub wheel_mass_kg: Option<f64>,
+    /// Axle load P0 as a mass, t.
+    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    pub axle_load_t: Option<f64>,
+}
+
+fn parse_medium(s: &str) -> Result<MediumPreset, String> {
+    s.parse()
+}
+
+impl ScenarioArgs {
+    /// The default scenario with these flags applied.
+    pub fn scenario(&self) -> Scenario {
+        let mut s = Scenario::default();
+        self.apply(&mut s);
+        s
+    }
+
+    /// Applies the flags that were given to `s`.
+    pub fn apply(&self, s: &mut Scenario) {
+        let set = |slot: &mut f64, v: Option<f64>| {
+            if let Some(v) = v {
+                *slot = v;
+            }
+        };
+        set(&mut s.surface.sigma_um, self.sigma_um);
+        set(
+            &mut s.surface.asperity_density_per_m2,
+            self.asperity_density_per_m2,
+        );
+        set(&mut s.surface.asperity_radius_um, self.asperity_radius_um);
+        set(&mut s.operation.speed_kmh, self.speed_kmh);
+        set(&mut s.geometry.contact_length_m, self.contact_length_m);
+        set(&mut s.geometry.wheel_radius_m, self.wheel_radius_m);
+        set(&mut s.geometry.nominal_area_m2, self.nominal_area_m2);
+        set(&mut s.vehicle.wheel_mass_kg, self.wheel_mass_kg);
+        set(&mut s.vehicle.axle_load_t, self.axle_load_t);
+        if let Some(m) = self.medium {
+            s.operation.medium = MediumSpec::Preset(m);
+        }
+        if self.load_kn.is_some() {
+            s.operation.load_kn = self.load_kn;
+        }
+    }
+}
+
+/// The flag that sets scenario key `key` (`surface.sigma_um` → `--sigma-um`).
+pub fn flag_of(key: &str) -> String {
+    let name = key.rsplit('.').next().unwrap_or(key);
+    format!("--{}", name.replace('_', "-"))
+}
+
+/// Appends `[default: …]`, read from `Scenario::default()`, to the help of every flag named after
+/// a scenario key, in every subcommand.
+pub fn with_scenario_defaults(cmd: clap::Command) -> clap::Command {
+    let defaults = serde_json::to_value(Scenario::default()).unwrap_or_default();
+    let lookup = |id: &str| -> Option<String> {
+        defaults.as_object()?.values().find_map(|section| {
+            let v = section.as_object()?.get(id)?;
+            match v {
+                serde_json::Value::Number(n) => Some(n.to_string()),
+                serde_json::Value::String(s) => Some(s.clone()),
+                _ => None,
+            }
+        })
+    };
+    let subs: Vec<String> = cmd
+        .get_subcommands()
+        .map(|s| s.get_name().to_owned())
+        .collect();
+    let mut cmd = cmd;
+    for sub in subs {
+        cmd = cmd.mut_subcommand(sub, |mut sc| {
+            let ids: Vec<String> = sc.get_arguments().map(|a| a.get_id().to_string()).collect();
+            for id in ids {
+                if let Some(d) = lookup(&id) {
+                    sc = sc.mut_arg(&id, |a| {
+                        let help = a.get_help().map(|h| h.to_string()).unwrap_or_default();
+                        a.help(format!("{help} [default: {d}]"))
+                    });
+                }
+            }
+            sc
+        });
+    }
+    cmd
+}

@@ -1,0 +1,46 @@
+//! `wheelrail`: contact stiffness and damping of a rough, lubricated wheel–rail contact, the
+//! power laws that summarise them, and the nonlinear vibration that follows.
+//!
+//! Every subcommand prints a human-readable report, or with `--json` exactly one JSON object on
+//! stdout. Invalid input exits with status 2 and a one-line message on stderr naming the flag and
+//! the reason; a computation that fails exits with status 1 and a one-line message.
+
+mod args;
+mod loadshare;
+mod output;
+
+use std::process::ExitCode;
+
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
+
+/// Nonlinear dynamics of the rough, lubricated wheel–rail interface.
+#[derive(Parser, Debug)]
+#[command(name = "wheelrail", version, about, long_about = None, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Load sharing between the liquid film and the asperities at one load (MODEL.md §3).
+    Loadshare(loadshare::LoadshareArgs),
+}
+
+fn main() -> ExitCode {
+    let command = args::with_scenario_defaults(Cli::command());
+    let cli = match command
+        .try_get_matches()
+        .and_then(|m| Cli::from_arg_matches(&m))
+    {
+        Ok(cli) => cli,
+        Err(e) => return output::clap_error(e),
+    };
+    let result = match cli.command {
+        Command::Loadshare(a) => loadshare::run(&a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => output::failure(&e),
+    }
+}

@@ -1,0 +1,34 @@
+//! Errors of the composition layer.
+
+use wheelrail_lubrication::LubricationError;
+
+/// Why a scenario could not be built or run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SweepError {
+    /// A scenario value is outside its range. `key` is the scenario-file key
+    /// (`section.name`, in the units its name carries); the command line names the flag after the
+    /// key's last part (`surface.sigma_um` ↔ `--sigma-um`).
+    #[error("{key} = {value}: {reason}")]
+    InvalidScenario {
+        /// The key, as `section.name`.
+        key: &'static str,
+        /// The value given, in the key's units.
+        value: f64,
+        /// Why it is rejected.
+        reason: String,
+    },
+    /// The load-sharing layer failed.
+    #[error(transparent)]
+    Lubrication(#[from] LubricationError),
+}
+
+impl SweepError {
+    /// The scenario key the error is about, when there is one.
+    pub fn key(&self) -> Option<&'static str> {
+        match self {
+            SweepError::InvalidScenario { key, .. } => Some(key),
+            _ => None,
+        }
+    }
+}

@@ -1,2 +1,0 @@
-//! The `wheelrail` command line.
-fn main() {}

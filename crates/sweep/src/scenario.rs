@@ -1,0 +1,372 @@
+//! Scenarios: the inputs of MODEL.md §1 in the units users think in, with one conversion to SI.
+//!
+//! A scenario is a plain struct with public fields in sections, each field's unit in its name and
+//! each default written once, in the section's `impl Default` (MODEL.md §1). The same struct is
+//! read from a TOML scenario file (every key optional, unknown keys rejected) and filled from the
+//! command-line flags, whose names are the keys' (`surface.sigma_um` ↔ `--sigma-um`).
+
+use serde::{Deserialize, Serialize};
+use wheelrail_contact::{AsperityField, ContactError, RoughSurface, equivalent_modulus};
+use wheelrail_lubrication::{LubricatedContact, Medium, MediumPreset};
+
+use crate::error::SweepError;
+
+/// km/h → m/s.
+pub const KMH_TO_M_PER_S: f64 = 1.0 / 3.6;
+/// µm → m.
+pub const UM_TO_M: f64 = 1e-6;
+/// kN → N.
+pub const KN_TO_N: f64 = 1e3;
+/// t → kg.
+pub const TONNE_TO_KG: f64 = 1e3;
+
+/// Every input of the model (MODEL.md §1).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// The rough surface.
+    pub surface: SurfaceSpec,
+    /// Elastic constants of wheel and rail.
+    pub materials: MaterialsSpec,
+    /// Contact geometry.
+    pub geometry: GeometrySpec,
+    /// Speed, liquid and load.
+    pub operation: OperationSpec,
+    /// Wheel(set), axle load and suspension.
+    pub vehicle: VehicleSpec,
+}
+
+/// The Greenwood–Williamson surface.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SurfaceSpec {
+    /// RMS roughness σ of the surface heights (µm).
+    pub sigma_um: f64,
+    /// Asperity (summit) density η (m⁻²). Not published: chosen.
+    pub asperity_density_per_m2: f64,
+    /// Asperity summit radius β (µm). Not published: chosen.
+    pub asperity_radius_um: f64,
+}
+
+impl Default for SurfaceSpec {
+    fn default() -> Self {
+        SurfaceSpec {
+            sigma_um: 0.4,
+            asperity_density_per_m2: 1.0e10,
+            asperity_radius_um: 20.0,
+        }
+    }
+}
+
+/// Elastic constants (Table 1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MaterialsSpec {
+    /// Young's modulus of the wheel E1 (Pa).
+    pub wheel_youngs_modulus_pa: f64,
+    /// Poisson ratio of the wheel ν1.
+    pub wheel_poisson_ratio: f64,
+    /// Young's modulus of the rail E2 (Pa).
+    pub rail_youngs_modulus_pa: f64,
+    /// Poisson ratio of the rail ν2.
+    pub rail_poisson_ratio: f64,
+}
+
+impl Default for MaterialsSpec {
+    fn default() -> Self {
+        MaterialsSpec {
+            wheel_youngs_modulus_pa: 2.06e11,
+            wheel_poisson_ratio: 0.3,
+            rail_youngs_modulus_pa: 2.06e11,
+            rail_poisson_ratio: 0.3,
+        }
+    }
+}
+
+/// Contact geometry.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GeometrySpec {
+    /// Wheel radius R, the reduced radius of the line contact (the rail is a plane) (m).
+    pub wheel_radius_m: f64,
+    /// Length L of the equivalent line contact (m). Not published: chosen.
+    pub contact_length_m: f64,
+    /// Nominal area A_n of the asperity field (m²).
+    pub nominal_area_m2: f64,
+}
+
+impl Default for GeometrySpec {
+    fn default() -> Self {
+        GeometrySpec {
+            wheel_radius_m: 0.43,
+            contact_length_m: 0.015,
+            nominal_area_m2: 0.01,
+        }
+    }
+}
+
+/// A liquid: a preset name or custom properties.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum MediumSpec {
+    /// `medium = "water" | "leaf-juice" | "oil"`.
+    Preset(MediumPreset),
+    /// `medium = { name = "...", inlet_viscosity_pa_s = ..., density_kg_m3 = ...,
+    /// pressure_viscosity_per_pa = ... }`.
+    Custom(CustomMedium),
+}
+
+/// Custom liquid properties.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CustomMedium {
+    /// A label for outputs.
+    pub name: String,
+    /// Inlet viscosity μ0 (Pa·s).
+    pub inlet_viscosity_pa_s: f64,
+    /// Density ρ (kg/m³).
+    pub density_kg_m3: f64,
+    /// Pressure–viscosity coefficient κ (1/Pa).
+    pub pressure_viscosity_per_pa: f64,
+}
+
+impl MediumSpec {
+    /// A short label (the preset or custom name).
+    pub fn label(&self) -> &str {
+        match self {
+            MediumSpec::Preset(p) => p.name(),
+            MediumSpec::Custom(c) => &c.name,
+        }
+    }
+}
+
+/// Operating point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OperationSpec {
+    /// Running speed u, the mean surface velocity in pure rolling (km/h).
+    pub speed_kmh: f64,
+    /// The liquid at the interface.
+    pub medium: MediumSpec,
+    /// Total normal load for a single load-sharing solve (kN); `None` means the static load
+    /// W_s = m g + P0 g.
+    pub load_kn: Option<f64>,
+}
+
+impl Default for OperationSpec {
+    fn default() -> Self {
+        OperationSpec {
+            speed_kmh: 200.0,
+            medium: MediumSpec::Preset(MediumPreset::Water),
+            load_kn: None,
+        }
+    }
+}
+
+/// The vibrating system (Table 1 and chosen values).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct VehicleSpec {
+    /// Wheel(set) mass m (kg).
+    pub wheel_mass_kg: f64,
+    /// Axle load P0 as a mass (t).
+    pub axle_load_t: f64,
+    /// Gravity g (m/s²).
+    pub gravity_m_per_s2: f64,
+    /// Suspension stiffness k1 (N/m). Not published: chosen.
+    pub suspension_stiffness_n_per_m: f64,
+    /// Suspension damping c1 (N·s/m). Not published: chosen.
+    pub suspension_damping_n_s_per_m: f64,
+    /// Loss factor η_c of the solid contact (Eq. 15). Not published: chosen.
+    pub contact_loss_factor: f64,
+}
+
+impl Default for VehicleSpec {
+    fn default() -> Self {
+        VehicleSpec {
+            wheel_mass_kg: 413.0,
+            axle_load_t: 14.0,
+            gravity_m_per_s2: 9.81,
+            suspension_stiffness_n_per_m: 1.0e6,
+            suspension_damping_n_s_per_m: 1.0e4,
+            contact_loss_factor: 0.05,
+        }
+    }
+}
+
+/// `value` must be finite and > 0.
+pub(crate) fn positive(key: &'static str, value: f64) -> Result<f64, SweepError> {
+    if !value.is_finite() {
+        Err(invalid(key, value, "must be finite"))
+    } else if value <= 0.0 {
+        Err(invalid(key, value, "must be positive"))
+    } else {
+        Ok(value)
+    }
+}
+
+/// `value` must be finite and ≥ 0.
+pub(crate) fn non_negative(key: &'static str, value: f64) -> Result<f64, SweepError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(invalid(key, value, "must be finite and non-negative"))
+    }
+}
+
+pub(crate) fn invalid(key: &'static str, value: f64, reason: impl Into<String>) -> SweepError {
+    SweepError::InvalidScenario {
+        key,
+        value,
+        reason: reason.into(),
+    }
+}
+
+fn poisson(key: &'static str, value: f64) -> Result<f64, SweepError> {
+    if value.is_finite() && (0.0..0.5).contains(&value) {
+        Ok(value)
+    } else {
+        Err(invalid(key, value, "a Poisson ratio must lie in [0, 0.5)"))
+    }
+}
+
+impl Scenario {
+    /// Checks every value of the sections of this module (the ranges of MODEL.md §1).
+    ///
+    /// # Errors
+    /// [`SweepError::InvalidScenario`] naming the first offending key.
+    pub fn validate(&self) -> Result<(), SweepError> {
+        let s = &self.surface;
+        positive("surface.sigma_um", s.sigma_um)?;
+        positive("surface.asperity_density_per_m2", s.asperity_density_per_m2)?;
+        positive("surface.asperity_radius_um", s.asperity_radius_um)?;
+        let m = &self.materials;
+        positive(
+            "materials.wheel_youngs_modulus_pa",
+            m.wheel_youngs_modulus_pa,
+        )?;
+        poisson("materials.wheel_poisson_ratio", m.wheel_poisson_ratio)?;
+        positive("materials.rail_youngs_modulus_pa", m.rail_youngs_modulus_pa)?;
+        poisson("materials.rail_poisson_ratio", m.rail_poisson_ratio)?;
+        let g = &self.geometry;
+        positive("geometry.wheel_radius_m", g.wheel_radius_m)?;
+        positive("geometry.contact_length_m", g.contact_length_m)?;
+        positive("geometry.nominal_area_m2", g.nominal_area_m2)?;
+        let o = &self.operation;
+        positive("operation.speed_kmh", o.speed_kmh)?;
+        if let Some(load) = o.load_kn {
+            positive("operation.load_kn", load)?;
+        }
+        if let MediumSpec::Custom(c) = &o.medium {
+            positive(
+                "operation.medium.inlet_viscosity_pa_s",
+                c.inlet_viscosity_pa_s,
+            )?;
+            positive("operation.medium.density_kg_m3", c.density_kg_m3)?;
+            non_negative(
+                "operation.medium.pressure_viscosity_per_pa",
+                c.pressure_viscosity_per_pa,
+            )?;
+        }
+        let v = &self.vehicle;
+        positive("vehicle.wheel_mass_kg", v.wheel_mass_kg)?;
+        positive("vehicle.axle_load_t", v.axle_load_t)?;
+        positive("vehicle.gravity_m_per_s2", v.gravity_m_per_s2)?;
+        non_negative(
+            "vehicle.suspension_stiffness_n_per_m",
+            v.suspension_stiffness_n_per_m,
+        )?;
+        non_negative(
+            "vehicle.suspension_damping_n_s_per_m",
+            v.suspension_damping_n_s_per_m,
+        )?;
+        non_negative("vehicle.contact_loss_factor", v.contact_loss_factor)?;
+        self.surface_si().map(|_| ())
+    }
+
+    /// The rough surface in SI.
+    fn surface_si(&self) -> Result<RoughSurface, SweepError> {
+        let s = &self.surface;
+        RoughSurface::new(
+            s.sigma_um * UM_TO_M,
+            s.asperity_density_per_m2,
+            s.asperity_radius_um * UM_TO_M,
+        )
+        .map_err(|e| match e {
+            ContactError::ImaginarySummitStd { product, minimum } => invalid(
+                "surface.sigma_um",
+                s.sigma_um,
+                format!(
+                    "asperity density x asperity radius x roughness = {product:.6} must exceed \
+                     {minimum:.6}, otherwise the summit-height standard deviation is imaginary \
+                     (MODEL.md 2.2)"
+                ),
+            ),
+            other => SweepError::Lubrication(other.into()),
+        })
+    }
+
+    /// The liquid.
+    pub fn medium(&self) -> Result<Medium, SweepError> {
+        match &self.operation.medium {
+            MediumSpec::Preset(p) => Ok(p.medium()),
+            MediumSpec::Custom(c) => Ok(Medium::custom(
+                c.name.clone(),
+                c.inlet_viscosity_pa_s,
+                c.density_kg_m3,
+                c.pressure_viscosity_per_pa,
+            )?),
+        }
+    }
+
+    /// The equivalent modulus E' (Pa).
+    pub fn equivalent_modulus_pa(&self) -> Result<f64, SweepError> {
+        let m = &self.materials;
+        equivalent_modulus(
+            m.wheel_youngs_modulus_pa,
+            m.wheel_poisson_ratio,
+            m.rail_youngs_modulus_pa,
+            m.rail_poisson_ratio,
+        )
+        .map_err(|e| SweepError::Lubrication(e.into()))
+    }
+
+    /// The rough lubricated line contact of this scenario, validated, in SI.
+    ///
+    /// # Errors
+    /// [`SweepError::InvalidScenario`] naming the first offending key.
+    pub fn contact(&self) -> Result<LubricatedContact, SweepError> {
+        self.validate()?;
+        let field = AsperityField::new(
+            self.surface_si()?,
+            self.equivalent_modulus_pa()?,
+            self.geometry.nominal_area_m2,
+        )
+        .map_err(|e| SweepError::Lubrication(e.into()))?;
+        Ok(LubricatedContact::new(
+            field,
+            self.geometry.wheel_radius_m,
+            self.geometry.contact_length_m,
+            self.medium()?,
+            self.operation.speed_kmh * KMH_TO_M_PER_S,
+        )?)
+    }
+
+    /// The static load W_s = m g + P0 g (N).
+    pub fn static_load_n(&self) -> f64 {
+        let v = &self.vehicle;
+        (v.wheel_mass_kg + v.axle_load_t * TONNE_TO_KG) * v.gravity_m_per_s2
+    }
+
+    /// The wheel's own weight m g (N), the reference load of z0 (MODEL.md §4.1).
+    pub fn wheel_weight_n(&self) -> f64 {
+        self.vehicle.wheel_mass_kg * self.vehicle.gravity_m_per_s2
+    }
+
+    /// The load of a single solve: `operation.load_kn` or the static load (N).
+    pub fn load_n(&self) -> f64 {
+        self.operation
+            .load_kn
+            .map_or_else(|| self.static_load_n(), |kn| kn * KN_TO_N)
+    }
+}
