@@ -1,0 +1,201 @@
+//! Parameter estimates with intervals, and goodness-of-fit figures.
+
+use serde::Serialize;
+use statrs::distribution::{ContinuousCDF, StudentsT};
+
+use crate::FitError;
+use crate::prec::CONFIDENCE_LEVEL;
+
+/// A fitted parameter with its standard error and 95 % confidence interval.
+///
+/// For a parameter fitted directly (α, n, c, b, ln k) the interval is symmetric:
+/// `value ± t · std_error`, with `t` the 0.975 quantile of Student's t with the fit's degrees of
+/// freedom. For a parameter fitted through its logarithm (`k`, fitted as `ln k`) the interval is
+/// `exp(ln k ± t · se(ln k))` — asymmetric about `value` — and `std_error` is the delta-method
+/// value `k · se(ln k)`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Estimate {
+    /// Point estimate.
+    pub value: f64,
+    /// Standard error (from the linearised covariance `s² (JᵀJ)⁻¹`).
+    pub std_error: f64,
+    /// Lower end of the 95 % confidence interval.
+    pub ci95_low: f64,
+    /// Upper end of the 95 % confidence interval.
+    pub ci95_high: f64,
+}
+
+impl Estimate {
+    /// `value ± t · std_error`.
+    pub(crate) fn symmetric(
+        quantity: &'static str,
+        value: f64,
+        std_error: f64,
+        t: f64,
+    ) -> Result<Self, FitError> {
+        let e = Estimate {
+            value,
+            std_error,
+            ci95_low: value - t * std_error,
+            ci95_high: value + t * std_error,
+        };
+        e.check(quantity)
+    }
+
+    /// The estimate of `exp(θ)` from the estimate of `θ`: `exp(θ)`, delta-method standard
+    /// error `exp(θ) · se(θ)`, interval `exp(θ ± t · se(θ))`.
+    pub(crate) fn exp_of(quantity: &'static str, log: &Estimate) -> Result<Self, FitError> {
+        let value = log.value.exp();
+        let e = Estimate {
+            value,
+            std_error: value * log.std_error,
+            ci95_low: log.ci95_low.exp(),
+            ci95_high: log.ci95_high.exp(),
+        };
+        e.check(quantity)
+    }
+
+    /// Does the interval contain `truth`?
+    pub fn contains(&self, truth: f64) -> bool {
+        self.ci95_low <= truth && truth <= self.ci95_high
+    }
+
+    fn check(self, quantity: &'static str) -> Result<Self, FitError> {
+        for v in [self.value, self.std_error, self.ci95_low, self.ci95_high] {
+            if !v.is_finite() {
+                return Err(FitError::NonFiniteResult { quantity, value: v });
+            }
+        }
+        Ok(self)
+    }
+}
+
+/// The space in which residuals are defined, minimised and reported.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ResidualSpace {
+    /// `rᵢ = ln ŷᵢ − ln yᵢ`. R² is the ordinary coefficient of determination of `ln y`.
+    Log,
+    /// `rᵢ = (ŷᵢ − yᵢ)/yᵢ`. R² is the weighted coefficient of determination with weights
+    /// `1/yᵢ²`: `1 − Σ rᵢ² / Σ ((yᵢ − ȳ_w)/yᵢ)²`, `ȳ_w = Σ(1/yᵢ) / Σ(1/yᵢ²)` (the best constant
+    /// under the same relative loss).
+    Relative,
+}
+
+/// Goodness of fit. `r_squared`, `rms` and `residuals` are in [`residual_space`]; the maximum
+/// relative error is always in linear space.
+///
+/// [`residual_space`]: FitQuality::residual_space
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FitQuality {
+    /// Where the residuals live (and so how R² and RMS are defined).
+    pub residual_space: ResidualSpace,
+    /// Coefficient of determination in `residual_space`: `1 − SS_res / SS_tot`, `SS_tot` taken
+    /// about the best constant in that space. When `SS_tot = 0` (all `y` equal), it is 1 if the
+    /// fit is exact and 0 otherwise.
+    pub r_squared: f64,
+    /// Root mean square residual, `sqrt(Σ rᵢ² / N)` (divided by the number of points).
+    pub rms: f64,
+    /// Residual standard error, `s = sqrt(Σ rᵢ² / (N − p))` (divided by the degrees of freedom);
+    /// the scale of the standard errors.
+    pub residual_std_error: f64,
+    /// `maxᵢ |ŷᵢ − yᵢ| / |yᵢ|`, in linear space whatever `residual_space` is.
+    pub max_relative_error: f64,
+    /// Number of points `N`.
+    pub n_points: usize,
+    /// Degrees of freedom `N − p` (`p` the number of fitted parameters), at least 1.
+    pub dof: usize,
+    /// Residuals `rᵢ` (fitted minus observed, in `residual_space`), in input order.
+    pub residuals: Vec<f64>,
+}
+
+impl FitQuality {
+    /// Assemble the figures from residuals, `SS_tot` and the maximum relative error.
+    pub(crate) fn new(
+        residual_space: ResidualSpace,
+        residuals: Vec<f64>,
+        ss_tot: f64,
+        max_relative_error: f64,
+        parameters: usize,
+    ) -> Self {
+        let n_points = residuals.len();
+        let dof = n_points - parameters;
+        let ss_res: f64 = residuals.iter().map(|r| r * r).sum();
+        let r_squared = if ss_tot > 0.0 {
+            1.0 - ss_res / ss_tot
+        } else if ss_res > 0.0 {
+            0.0
+        } else {
+            1.0
+        };
+        FitQuality {
+            residual_space,
+            r_squared,
+            rms: (ss_res / n_points as f64).sqrt(),
+            residual_std_error: (ss_res / dof as f64).sqrt(),
+            max_relative_error,
+            n_points,
+            dof,
+            residuals,
+        }
+    }
+
+    /// The residual variance `s² = Σ rᵢ² / dof`.
+    pub(crate) fn residual_variance(&self) -> f64 {
+        self.residual_std_error * self.residual_std_error
+    }
+}
+
+/// Two-sided Student-t quantile for the confidence level: `t_{1 − (1 − 0.95)/2, dof}`.
+pub(crate) fn t_quantile(dof: usize) -> f64 {
+    let dist = StudentsT::new(0.0, 1.0, dof as f64)
+        .expect("invariant: dof ≥ 1 is enforced by the input validation");
+    dist.inverse_cdf(1.0 - (1.0 - CONFIDENCE_LEVEL) / 2.0)
+}
+
+/// Mean computed about the first element, so that identical values give that value exactly.
+pub(crate) fn shifted_mean(v: &[f64]) -> f64 {
+    let v0 = v[0];
+    v0 + v.iter().map(|x| x - v0).sum::<f64>() / v.len() as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Reference quantiles t_{0.975, ν}: the standard two-sided 95 % Student-t table (e.g. NIST/SEMATECH
+    /// e-Handbook of Statistical Methods, §1.3.6.7.2), to the digits given there.
+    #[test]
+    fn t_quantiles_match_table() {
+        let table = [
+            (1, 12.706),
+            (2, 4.303),
+            (5, 2.571),
+            (10, 2.228),
+            (30, 2.042),
+            (100, 1.984),
+        ];
+        for (dof, t) in table {
+            let got = t_quantile(dof);
+            assert!((got - t).abs() < 6e-4, "dof {dof}: {got} vs {t}");
+        }
+    }
+
+    #[test]
+    fn exp_interval_is_exp_of_log_interval() {
+        let log = Estimate::symmetric("ln", 2.0, 0.1, 2.0).unwrap();
+        let e = Estimate::exp_of("k", &log).unwrap();
+        assert!((e.ci95_low - 1.8f64.exp()).abs() < 1e-14 * e.value);
+        assert!((e.ci95_high - 2.2f64.exp()).abs() < 1e-14 * e.value);
+        assert!((e.std_error - 0.1 * 2f64.exp()).abs() < 1e-14 * e.value);
+    }
+
+    #[test]
+    fn overflowing_estimate_is_an_error() {
+        let log = Estimate::symmetric("ln", 709.0, 1.0, 2.0).unwrap();
+        assert!(matches!(
+            Estimate::exp_of("k", &log),
+            Err(FitError::NonFiniteResult { quantity: "k", .. })
+        ));
+    }
+}
