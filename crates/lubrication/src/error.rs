@@ -1,6 +1,7 @@
 //! Errors of the lubrication crate.
 
 use wheelrail_contact::ContactError;
+use wheelrail_fitting::FitError;
 
 /// Why a load-sharing solve or a characteristic curve could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -36,6 +37,19 @@ pub enum LubricationError {
         residual_low_pa: f64,
         /// p_c − p_GW at `x_high` (Pa).
         residual_high_pa: f64,
+    },
+    /// A power-law fit of a characteristic failed.
+    #[error("fit failed: {0}")]
+    Fit(#[from] FitError),
+    /// The static equilibrium k1 δ + k δ^α = W_s has no positive solution for these values.
+    #[error("no static equilibrium for k = {k:e}, alpha = {alpha}: {reason}")]
+    NoEquilibrium {
+        /// Stiffness coefficient k.
+        k: f64,
+        /// Stiffness index α.
+        alpha: f64,
+        /// Why.
+        reason: &'static str,
     },
     /// The root finder stopped before reaching its tolerance.
     #[error(

@@ -44,11 +44,20 @@
 //! The crate does no I/O; every failure is a [`LubricationError`].
 #![warn(missing_docs)]
 
+mod characteristic;
+mod dynamic;
 mod error;
 mod film;
 mod loadshare;
 mod medium;
 
+pub use characteristic::{
+    Characteristic, CharacteristicSettings, CurvePoint, DampingLaw, DampingModel, SystemParams,
+    Z0Rule, characterize,
+};
+pub use dynamic::{
+    DynamicParameters, InterfaceLaws, StaticEquilibrium, dynamic_parameters, static_equilibrium,
+};
 pub use error::LubricationError;
 pub use film::{MoesGroups, MoesInputs, moes_film_thickness_m};
 pub use loadshare::{GELINCK_SCHIPPER, LoadShare, LoadShareSettings, LubricatedContact};

@@ -1,0 +1,382 @@
+//! The force–deflection and damping characteristics of the interface, and their power-law fits
+//! (MODEL.md §4, Eqs. 12–19).
+
+use wheelrail_contact::positive;
+use wheelrail_fitting::{
+    FitError, OffsetPowerLawFit, OffsetPowerLawSettings, PowerLawFit, PowerLawSettings,
+    fit_offset_power_law, fit_power_law,
+};
+
+use crate::error::LubricationError;
+use crate::loadshare::{LoadShareSettings, LubricatedContact};
+
+/// The vibrating system around the contact (MODEL.md §1): the parts of the model that are not
+/// contact mechanics. All SI.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct SystemParams {
+    /// Wheel(set) mass m (kg).
+    pub mass_kg: f64,
+    /// Gravity g (m/s²).
+    pub gravity_m_per_s2: f64,
+    /// Static load W_s = m g + P0 g (N).
+    pub static_load_n: f64,
+    /// Suspension stiffness k1 (N/m).
+    pub suspension_stiffness_n_per_m: f64,
+    /// Suspension damping c1 (N·s/m).
+    pub suspension_damping_n_s_per_m: f64,
+    /// Loss factor η_c of the solid contact (Eq. 15).
+    pub loss_factor: f64,
+}
+
+impl SystemParams {
+    /// The wheel's own weight m g (N).
+    pub fn wheel_weight_n(&self) -> f64 {
+        self.mass_kg * self.gravity_m_per_s2
+    }
+
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`LubricationError::InvalidInput`] (through the contact crate's check) naming the field.
+    pub fn validate(&self) -> Result<(), LubricationError> {
+        positive("mass_kg", self.mass_kg)?;
+        positive("gravity_m_per_s2", self.gravity_m_per_s2)?;
+        positive("static_load_n", self.static_load_n)?;
+        non_negative(
+            "suspension_stiffness_n_per_m",
+            self.suspension_stiffness_n_per_m,
+        )?;
+        non_negative(
+            "suspension_damping_n_s_per_m",
+            self.suspension_damping_n_s_per_m,
+        )?;
+        non_negative("loss_factor", self.loss_factor)?;
+        Ok(())
+    }
+}
+
+pub(crate) fn non_negative(field: &'static str, value: f64) -> Result<f64, LubricationError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(LubricationError::InvalidInput {
+            field,
+            value,
+            reason: "must be finite and non-negative",
+        })
+    }
+}
+
+/// How the undeformed gap z0 is fixed (Eq. 12: z_a = z0 − h).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case", tag = "rule")]
+pub enum Z0Rule {
+    /// z0 = the film thickness at the wheel's own weight m g (MODEL.md §4.1, the default).
+    FilmAtWheelWeight,
+    /// z0 = the film thickness at the given load (N).
+    FilmAtLoad {
+        /// The reference load (N).
+        load_n: f64,
+    },
+    /// z0 given (m).
+    Given {
+        /// The undeformed gap (m).
+        z0_m: f64,
+    },
+}
+
+/// The damping model along the characteristic curve (MODEL.md §4.2).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case", tag = "model")]
+pub enum DampingModel {
+    /// Eqs. 14–17 exactly as printed: C_t = η_c (m K_a)^{1/2} + (3/5) (A_n − A_a)³/A_a · μ0/(π h³).
+    /// With A_n = 0.01 m² the liquid term is of order 1e12 N·s/m (MODEL.md §4.2).
+    Paper,
+    /// The solid part only: C_t = C_a = η_c (m K_a)^{1/2}.
+    SolidOnly,
+    /// A damping law supplied by the user: C_t = c z_a^n + b (z_a in m, C_t in N·s/m).
+    Given {
+        /// Coefficient c.
+        c: f64,
+        /// Damping index n.
+        n: f64,
+        /// Constant b (N·s/m).
+        b: f64,
+    },
+}
+
+impl DampingModel {
+    /// The model's name as used on the command line.
+    pub fn name(&self) -> &'static str {
+        match self {
+            DampingModel::Paper => "paper",
+            DampingModel::SolidOnly => "solid-only",
+            DampingModel::Given { .. } => "given",
+        }
+    }
+}
+
+/// Settings of the characteristic curve (MODEL.md §4.1; defaults there).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct CharacteristicSettings {
+    /// The z0 rule.
+    pub z0_rule: Z0Rule,
+    /// Lower end of the load window as a multiple of the static load W_s.
+    pub window_low_factor: f64,
+    /// Upper end of the load window as a multiple of W_s.
+    pub window_high_factor: f64,
+    /// Number of loads, a geometric sequence with both ends included.
+    pub points: usize,
+    /// The damping model.
+    pub damping: DampingModel,
+    /// The load-sharing solve at each load.
+    pub load_share: LoadShareSettings,
+    /// The stiffness fit (Eq. 12).
+    pub stiffness_fit: PowerLawSettings,
+    /// The damping fit (Eq. 18).
+    pub damping_fit: OffsetPowerLawSettings,
+}
+
+impl Default for CharacteristicSettings {
+    fn default() -> Self {
+        CharacteristicSettings {
+            z0_rule: Z0Rule::FilmAtWheelWeight,
+            window_low_factor: 0.1,
+            window_high_factor: 3.0,
+            points: 40,
+            damping: DampingModel::Paper,
+            load_share: LoadShareSettings::default(),
+            stiffness_fit: PowerLawSettings::default(),
+            damping_fit: OffsetPowerLawSettings::default(),
+        }
+    }
+}
+
+/// One point of the characteristic curve.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct CurvePoint {
+    /// Contact force F_k = the load (N).
+    pub force_n: f64,
+    /// Deflection z_a = z0 − h (m).
+    pub deflection_m: f64,
+    /// Film thickness h (m).
+    pub film_thickness_m: f64,
+    /// Share of the load carried by the liquid, 1/γ1.
+    pub fluid_load_ratio: f64,
+    /// Stiffness of the solid part K_a (N/m).
+    pub asperity_stiffness_n_per_m: f64,
+    /// Real contact area A_a (m²).
+    pub real_area_m2: f64,
+    /// Solid damping C_a = η_c (m K_a)^{1/2} (N·s/m).
+    pub solid_damping_n_s_per_m: f64,
+    /// Liquid damping C_l of Eq. 16 (N·s/m); 0 unless the damping model is `paper`.
+    pub liquid_damping_n_s_per_m: f64,
+    /// Total damping C_t of the chosen model (N·s/m).
+    pub damping_n_s_per_m: f64,
+    /// Load-sharing iterations at this load.
+    pub iterations: u64,
+}
+
+/// The damping law C_t = c z_a^n + b along the curve: fitted, or given by the user.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct DampingLaw {
+    /// Coefficient c.
+    pub c: f64,
+    /// Damping index n.
+    pub n: f64,
+    /// Constant b (N·s/m).
+    pub b: f64,
+    /// The fit (`None` for the `given` model, whose law is not fitted).
+    pub fit: Option<OffsetPowerLawFit>,
+}
+
+/// The interface characteristics: the curve and the fitted laws.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Characteristic {
+    /// The undeformed gap z0 (m).
+    pub z0_m: f64,
+    /// The load that fixed z0 (N), `None` when z0 was given.
+    pub reference_load_n: Option<f64>,
+    /// The damping model of the curve.
+    pub damping_model: DampingModel,
+    /// The curve, in increasing load.
+    pub curve: Vec<CurvePoint>,
+    /// Eq. 12: F_k = k z_a^α.
+    pub stiffness_fit: PowerLawFit,
+    /// Eq. 18: C_t = c z_a^n + b, or the fit's error when the damping curve cannot be fitted by
+    /// that law (for example when the profile minimum lies on a bound of n). Serialised as the
+    /// law, or as `{"error": "..."}`.
+    #[serde(serialize_with = "serialize_damping")]
+    pub damping: Result<DampingLaw, FitError>,
+}
+
+/// Computes the characteristic curve of `contact` for `system` and fits Eqs. 12 and 18.
+///
+/// # Errors
+/// * [`LubricationError::InvalidWindow`] for an empty, inverted or too short window, or one that
+///   reaches below the reference load (a non-positive deflection);
+/// * [`LubricationError::Fit`] when the stiffness fit fails;
+/// * any load-sharing error at a curve load.
+pub fn characterize(
+    contact: &LubricatedContact,
+    system: &SystemParams,
+    settings: &CharacteristicSettings,
+) -> Result<Characteristic, LubricationError> {
+    system.validate()?;
+    let (low, high) = window(system, settings)?;
+    let (z0_m, reference_load_n) = match settings.z0_rule {
+        Z0Rule::FilmAtWheelWeight => {
+            let f = system.wheel_weight_n();
+            (film(contact, f, settings)?, Some(f))
+        }
+        Z0Rule::FilmAtLoad { load_n } => {
+            positive("z0_reference_load_n", load_n)?;
+            (film(contact, load_n, settings)?, Some(load_n))
+        }
+        Z0Rule::Given { z0_m } => (positive("z0_m", z0_m)?, None),
+    };
+    if let DampingModel::Given { c, n, b } = settings.damping {
+        for (field, v) in [("damping_c", c), ("damping_n", n), ("damping_b", b)] {
+            if !v.is_finite() {
+                return Err(LubricationError::InvalidInput {
+                    field,
+                    value: v,
+                    reason: "must be finite",
+                });
+            }
+        }
+    }
+    let field = contact.field();
+    let mu0 = contact.medium().inlet_viscosity_pa_s();
+    let a_n = field.nominal_area_m2();
+    let n_pts = settings.points;
+    let mut curve = Vec::with_capacity(n_pts);
+    for i in 0..n_pts {
+        let frac = i as f64 / (n_pts - 1) as f64;
+        // geometric sequence with both ends exact
+        let load = if i == n_pts - 1 {
+            high
+        } else {
+            low * (high / low).powf(frac)
+        };
+        let share = contact.load_share(load, &settings.load_share)?;
+        let h = share.film_thickness_m;
+        let deflection = z0_m - h;
+        if deflection <= 0.0 {
+            return Err(LubricationError::InvalidWindow {
+                low_n: low,
+                high_n: high,
+                points: n_pts,
+                reason: "the deflection z0 - h is not positive at the low end: the window must lie \
+                         above the reference load of z0",
+            });
+        }
+        let at = field.at_film_thickness(h);
+        let solid = system.loss_factor * (system.mass_kg * at.stiffness_n_per_m).sqrt();
+        let liquid = match settings.damping {
+            DampingModel::Paper => {
+                let free = a_n - at.real_area_m2;
+                0.6 * free * free * free / at.real_area_m2 * mu0
+                    / (std::f64::consts::PI * h * h * h)
+            }
+            _ => 0.0,
+        };
+        let total = match settings.damping {
+            DampingModel::Paper => solid + liquid,
+            DampingModel::SolidOnly => solid,
+            DampingModel::Given { c, n, b } => c * deflection.powf(n) + b,
+        };
+        if !total.is_finite() {
+            return Err(LubricationError::InvalidInput {
+                field: "damping",
+                value: total,
+                reason: "the damping model is not finite on the curve (no asperity contact at \
+                         this load makes Eq. 16 divide by a zero real area)",
+            });
+        }
+        curve.push(CurvePoint {
+            force_n: load,
+            deflection_m: deflection,
+            film_thickness_m: h,
+            fluid_load_ratio: share.fluid_load_ratio,
+            asperity_stiffness_n_per_m: at.stiffness_n_per_m,
+            real_area_m2: at.real_area_m2,
+            solid_damping_n_s_per_m: solid,
+            liquid_damping_n_s_per_m: liquid,
+            damping_n_s_per_m: total,
+            iterations: share.iterations,
+        });
+    }
+    let z: Vec<f64> = curve.iter().map(|p| p.deflection_m).collect();
+    let f: Vec<f64> = curve.iter().map(|p| p.force_n).collect();
+    let ct: Vec<f64> = curve.iter().map(|p| p.damping_n_s_per_m).collect();
+    let stiffness_fit = fit_power_law(&z, &f, &settings.stiffness_fit)?;
+    let damping = match settings.damping {
+        DampingModel::Given { c, n, b } => Ok(DampingLaw { c, n, b, fit: None }),
+        _ => fit_offset_power_law(&z, &ct, &settings.damping_fit).map(|fit| DampingLaw {
+            c: fit.c.value,
+            n: fit.n.value,
+            b: fit.b.value,
+            fit: Some(fit),
+        }),
+    };
+    Ok(Characteristic {
+        z0_m,
+        reference_load_n,
+        damping_model: settings.damping,
+        curve,
+        stiffness_fit,
+        damping,
+    })
+}
+
+fn film(
+    contact: &LubricatedContact,
+    load_n: f64,
+    settings: &CharacteristicSettings,
+) -> Result<f64, LubricationError> {
+    Ok(contact
+        .load_share(load_n, &settings.load_share)?
+        .film_thickness_m)
+}
+
+fn window(
+    system: &SystemParams,
+    settings: &CharacteristicSettings,
+) -> Result<(f64, f64), LubricationError> {
+    let low = settings.window_low_factor * system.static_load_n;
+    let high = settings.window_high_factor * system.static_load_n;
+    let err = |reason| {
+        Err(LubricationError::InvalidWindow {
+            low_n: low,
+            high_n: high,
+            points: settings.points,
+            reason,
+        })
+    };
+    if !(low.is_finite() && high.is_finite()) || low <= 0.0 {
+        return err("the window must be finite and positive");
+    }
+    if low >= high {
+        return err("the window is empty or inverted (low >= high)");
+    }
+    if settings.points < 4 {
+        return err("at least 4 points are needed to fit c z^n + b with an error estimate");
+    }
+    Ok((low, high))
+}
+
+fn serialize_damping<S: serde::Serializer>(
+    d: &Result<DampingLaw, FitError>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap;
+    match d {
+        Ok(law) => serde::Serialize::serialize(law, s),
+        Err(e) => {
+            let mut m = s.serialize_map(Some(1))?;
+            m.serialize_entry("error", &e.to_string())?;
+            m.end()
+        }
+    }
+}

@@ -1,0 +1,276 @@
+//! The interface characteristics (MODEL.md §4) and the dimensionless parameters (§5.1).
+use wheelrail_contact::{AsperityField, RoughSurface, equivalent_modulus};
+use wheelrail_lubrication::{
+    CharacteristicSettings, DampingModel, InterfaceLaws, LubricatedContact, LubricationError,
+    MediumPreset, SystemParams, Z0Rule, characterize, dynamic_parameters,
+};
+
+/// MODEL.md §1 defaults.
+fn system() -> SystemParams {
+    SystemParams {
+        mass_kg: 413.0,
+        gravity_m_per_s2: 9.81,
+        static_load_n: (413.0 + 14_000.0) * 9.81,
+        suspension_stiffness_n_per_m: 1e6,
+        suspension_damping_n_s_per_m: 1e4,
+        loss_factor: 0.05,
+    }
+}
+
+fn contact(sigma_um: f64, speed_kmh: f64) -> LubricatedContact {
+    let e = equivalent_modulus(2.06e11, 0.3, 2.06e11, 0.3).unwrap();
+    let s = RoughSurface::new(sigma_um * 1e-6, 1.0e10, 20e-6).unwrap();
+    let field = AsperityField::new(s, e, 0.01).unwrap();
+    LubricatedContact::new(
+        field,
+        0.43,
+        0.015,
+        MediumPreset::Water.medium(),
+        speed_kmh / 3.6,
+    )
+    .unwrap()
+}
+
+fn settings(damping: DampingModel) -> CharacteristicSettings {
+    CharacteristicSettings {
+        damping,
+        ..Default::default()
+    }
+}
+
+#[test]
+fn curve_is_monotone_in_load_and_spans_the_window() {
+    for (s, u) in [(0.2, 200.0), (0.4, 100.0), (0.5, 250.0)] {
+        let ch = characterize(
+            &contact(s, u),
+            &system(),
+            &settings(DampingModel::SolidOnly),
+        )
+        .unwrap();
+        let c = &ch.curve;
+        assert_eq!(c.len(), 40);
+        let ws = system().static_load_n;
+        assert!((c[0].force_n / (0.1 * ws) - 1.0).abs() < 1e-15);
+        assert!((c[39].force_n / (3.0 * ws) - 1.0).abs() < 1e-15);
+        for w in c.windows(2) {
+            assert!(w[1].force_n > w[0].force_n);
+            assert!(
+                w[1].film_thickness_m < w[0].film_thickness_m,
+                "sigma {s} u {u}"
+            );
+            assert!(w[1].deflection_m > w[0].deflection_m);
+            assert!(w[1].asperity_stiffness_n_per_m > w[0].asperity_stiffness_n_per_m);
+        }
+        // z0 is the film at the wheel's weight m g (MODEL.md §4.1)
+        let share = contact(s, u)
+            .load_share(413.0 * 9.81, &Default::default())
+            .unwrap();
+        assert!((ch.z0_m - share.film_thickness_m).abs() < 1e-22);
+        assert!(
+            c.iter()
+                .all(|p| (p.deflection_m - (ch.z0_m - p.film_thickness_m)).abs() < 1e-22)
+        );
+    }
+}
+
+#[test]
+fn stiffness_fit_reports_its_true_quality_on_the_curve() {
+    let ch = characterize(
+        &contact(0.4, 200.0),
+        &system(),
+        &settings(DampingModel::Paper),
+    )
+    .unwrap();
+    let fit = &ch.stiffness_fit;
+    // recompute R² of ln F, and the max relative error, from the curve and the fitted law
+    let ln_f: Vec<f64> = ch.curve.iter().map(|p| p.force_n.ln()).collect();
+    let mean = ln_f.iter().sum::<f64>() / ln_f.len() as f64;
+    let (mut ss_res, mut ss_tot, mut max_rel) = (0.0, 0.0, 0.0f64);
+    for (p, lf) in ch.curve.iter().zip(&ln_f) {
+        let pred = fit.k.value * p.deflection_m.powf(fit.alpha.value);
+        ss_res += (pred.ln() - lf).powi(2);
+        ss_tot += (lf - mean).powi(2);
+        max_rel = max_rel.max(((pred - p.force_n) / p.force_n).abs());
+    }
+    let r2 = 1.0 - ss_res / ss_tot;
+    assert!(
+        (fit.quality.r_squared - r2).abs() < 1e-9,
+        "{} vs {r2}",
+        fit.quality.r_squared
+    );
+    assert!((fit.quality.max_relative_error - max_rel).abs() < 1e-9 * max_rel);
+    // the law is a reasonable but not exact summary on the default window: local log-log slope
+    // of the curve runs from about 2 to 7 (the window and z0 decide α; see docs/model.md)
+    assert!(fit.quality.r_squared > 0.9 && fit.quality.r_squared < 0.999);
+    assert!((3.0..5.0).contains(&fit.alpha.value));
+}
+
+#[test]
+fn each_damping_model() {
+    let c = contact(0.4, 200.0);
+    let sys = system();
+    let paper = characterize(&c, &sys, &settings(DampingModel::Paper)).unwrap();
+    let solid = characterize(&c, &sys, &settings(DampingModel::SolidOnly)).unwrap();
+    let law = DampingModel::Given {
+        c: 9.171e4,
+        n: -0.2204,
+        b: -2.263e6,
+    }; // Table 3, 0.4 µm, 200 km/h
+    let given = characterize(&c, &sys, &settings(law)).unwrap();
+    let a_n = c.field().nominal_area_m2();
+    let mu0 = c.medium().inlet_viscosity_pa_s();
+    for ((p, s), g) in paper.curve.iter().zip(&solid.curve).zip(&given.curve) {
+        // Eq. 15 and Eq. 16 as printed
+        let ca = 0.05 * (413.0 * p.asperity_stiffness_n_per_m).sqrt();
+        let h = p.film_thickness_m;
+        let cl = 3.0 / 5.0 * (a_n - p.real_area_m2).powi(3) / p.real_area_m2 * mu0
+            / (std::f64::consts::PI * h.powi(3));
+        assert!((p.solid_damping_n_s_per_m / ca - 1.0).abs() < 1e-14);
+        assert!((p.liquid_damping_n_s_per_m / cl - 1.0).abs() < 1e-14);
+        assert!((p.damping_n_s_per_m / (ca + cl) - 1.0).abs() < 1e-14);
+        // MODEL.md §4.2: Eq. 16 with A_n = 0.01 m² is of order 1e12 N·s/m
+        assert!((1e11..1e14).contains(&cl));
+        // solid-only is C_a alone; the mechanics are the same
+        assert_eq!(s.liquid_damping_n_s_per_m.to_bits(), 0.0f64.to_bits());
+        assert!((s.damping_n_s_per_m / ca - 1.0).abs() < 1e-14);
+        // given evaluates the user's law on the curve
+        let z = g.deflection_m;
+        assert!((g.damping_n_s_per_m - (9.171e4 * z.powf(-0.2204) - 2.263e6)).abs() < 1e-6);
+    }
+    // the given law is returned as given, not fitted
+    let d = given.damping.as_ref().unwrap();
+    assert!(d.fit.is_none() && d.c.to_bits() == 9.171e4f64.to_bits());
+    // C_a rises with deflection: the solid-only law fits with n > 0 to high quality
+    let d = solid.damping.as_ref().unwrap();
+    let q = &d.fit.as_ref().unwrap().quality;
+    assert!(
+        d.n > 0.0 && q.r_squared > 0.9999,
+        "n {} R2 {}",
+        d.n,
+        q.r_squared
+    );
+    // the printed model's C_t falls and then rises along the curve, which no c z^n + b with
+    // n in [−3, 3] follows: the fit reports a typed error (the profile minimum on a bound)
+    let ct: Vec<f64> = paper.curve.iter().map(|p| p.damping_n_s_per_m).collect();
+    let i_min = (0..ct.len())
+        .min_by(|&a, &b| ct[a].total_cmp(&ct[b]))
+        .unwrap();
+    assert!(i_min > 0 && i_min < ct.len() - 1);
+    assert!(matches!(
+        paper.damping,
+        Err(wheelrail_fitting::FitError::MinimumAtBound { .. })
+    ));
+}
+
+#[test]
+fn bad_windows_are_typed_errors() {
+    let c = contact(0.4, 200.0);
+    let bad = |s: CharacteristicSettings| match characterize(&c, &system(), &s) {
+        Err(LubricationError::InvalidWindow { reason, .. }) => reason,
+        other => panic!("expected InvalidWindow, got {:?}", other.map(|_| ())),
+    };
+    let d = CharacteristicSettings::default;
+    assert!(
+        bad(CharacteristicSettings {
+            window_low_factor: 3.0,
+            window_high_factor: 3.0,
+            ..d()
+        })
+        .contains("empty")
+    );
+    assert!(
+        bad(CharacteristicSettings {
+            window_low_factor: 2.0,
+            window_high_factor: 1.0,
+            ..d()
+        })
+        .contains("inverted")
+    );
+    assert!(
+        bad(CharacteristicSettings {
+            window_low_factor: 0.0,
+            ..d()
+        })
+        .contains("positive")
+    );
+    assert!(bad(CharacteristicSettings { points: 3, ..d() }).contains("4 points"));
+    // 0.01 W_s = 1.4 kN lies below m g = 4.05 kN, the load that fixes z0: negative deflection
+    assert!(
+        bad(CharacteristicSettings {
+            window_low_factor: 0.01,
+            ..d()
+        })
+        .contains("not positive")
+    );
+    // a given z0 and a reference load are both honoured
+    let given = characterize(
+        &c,
+        &system(),
+        &CharacteristicSettings {
+            z0_rule: Z0Rule::Given { z0_m: 2e-6 },
+            ..d()
+        },
+    )
+    .unwrap();
+    assert!(given.reference_load_n.is_none() && (given.z0_m - 2e-6).abs() < 1e-22);
+    let at = characterize(
+        &c,
+        &system(),
+        &CharacteristicSettings {
+            z0_rule: Z0Rule::FilmAtLoad { load_n: 1e4 },
+            ..d()
+        },
+    )
+    .unwrap();
+    assert_eq!(at.reference_load_n, Some(1e4));
+}
+
+/// MODEL.md §5.1 with the paper's Table 2/3 fits at σ = 0.4 µm, 200 km/h. Expected values from an
+/// independent bisection (200 halvings in ln δ) written in Python for this test: δ = 2.6608e-7 m,
+/// ω_s = 7.2418e4 rad/s, β_n = 0.99999954, ζ1 = −0.03766, ζ2 = 0.04312, F = 0.00703.
+#[test]
+fn dynamic_parameters_of_the_papers_case() {
+    let laws = InterfaceLaws {
+        k: 8.914e31,
+        alpha: 4.076,
+        c: 9.171e4,
+        n: -0.2204,
+        b: -2.263e6,
+    };
+    let dp = dynamic_parameters(&laws, &system(), 1.0).unwrap();
+    let p = dp.equilibrium;
+    let sys = system();
+    let d = p.static_deflection_m;
+    let balance = sys.suspension_stiffness_n_per_m * d + laws.k * d.powf(laws.alpha);
+    assert!((balance / sys.static_load_n - 1.0).abs() < 1e-12);
+    assert!((d / 2.6608e-7 - 1.0).abs() < 1e-4);
+    assert!((p.natural_frequency_rad_s / 7.2418e4 - 1.0).abs() < 1e-4);
+    assert!((p.beta_n - 0.99999954).abs() < 1e-8);
+    assert!((dp.zeta1 - -0.03766).abs() < 1e-5);
+    assert!((dp.zeta2 - 0.04312).abs() < 1e-5);
+    assert!((p.force_amplitude - 0.00703).abs() < 1e-5);
+    // the identities of §5.1
+    let two_m_w = 2.0 * 413.0 * p.natural_frequency_rad_s;
+    assert!((p.zeta_suspension - 1e4 / two_m_w).abs() < 1e-15);
+    assert!(
+        (p.natural_frequency_rad_s.powi(2) * 413.0 / p.total_stiffness_n_per_m - 1.0).abs() < 1e-14
+    );
+    // F scales with F_n
+    let p2 = dynamic_parameters(&laws, &sys, 2.0).unwrap();
+    assert!((p2.equilibrium.force_amplitude / p.force_amplitude - 2.0).abs() < 1e-14);
+    // bad input
+    for bad in [
+        InterfaceLaws { k: -1.0, ..laws },
+        InterfaceLaws { alpha: 0.0, ..laws },
+        InterfaceLaws {
+            b: f64::NAN,
+            ..laws
+        },
+    ] {
+        assert!(matches!(
+            dynamic_parameters(&bad, &sys, 1.0),
+            Err(LubricationError::InvalidInput { .. } | LubricationError::Contact(_))
+        ));
+    }
+    assert!(dynamic_parameters(&laws, &sys, -1.0).is_err());
+}
