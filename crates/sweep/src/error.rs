@@ -18,6 +18,14 @@ pub enum SweepError {
         /// Why it is rejected.
         reason: String,
     },
+    /// A value the scenario needs is missing.
+    #[error("{key} is missing: {reason}")]
+    MissingScenarioValue {
+        /// The key, as `section.name`.
+        key: &'static str,
+        /// Why it is needed.
+        reason: &'static str,
+    },
     /// The load-sharing layer failed.
     #[error(transparent)]
     Lubrication(#[from] LubricationError),
@@ -27,7 +35,8 @@ impl SweepError {
     /// The scenario key the error is about, when there is one.
     pub fn key(&self) -> Option<&'static str> {
         match self {
-            SweepError::InvalidScenario { key, .. } => Some(key),
+            SweepError::InvalidScenario { key, .. }
+            | SweepError::MissingScenarioValue { key, .. } => Some(key),
             _ => None,
         }
     }

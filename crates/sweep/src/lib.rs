@@ -21,8 +21,12 @@ mod report;
 pub mod scenario;
 
 pub use error::SweepError;
-pub use report::{LoadShareReport, ScenarioSummary, load_share, load_share_grid};
+pub use report::{
+    CharacterizeReport, CurvePointReport, DampingFitReport, LoadShareReport, ParameterErrors,
+    ParameterIntervals, ScenarioSummary, StiffnessFitReport, characterize, load_share,
+    load_share_grid,
+};
 pub use scenario::{
-    CustomMedium, GeometrySpec, MaterialsSpec, MediumSpec, OperationSpec, Scenario, SurfaceSpec,
-    VehicleSpec,
+    CharacteristicSpec, CustomMedium, DampingName, ExcitationSpec, GeometrySpec, MaterialsSpec,
+    MediumSpec, OperationSpec, Scenario, SurfaceSpec, VehicleSpec,
 };

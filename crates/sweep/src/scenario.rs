@@ -7,7 +7,10 @@
 
 use serde::{Deserialize, Serialize};
 use wheelrail_contact::{AsperityField, ContactError, RoughSurface, equivalent_modulus};
-use wheelrail_lubrication::{LubricatedContact, Medium, MediumPreset};
+use wheelrail_lubrication::{
+    CharacteristicSettings, DampingModel, LubricatedContact, Medium, MediumPreset, SystemParams,
+    Z0Rule,
+};
 
 use crate::error::SweepError;
 
@@ -34,6 +37,10 @@ pub struct Scenario {
     pub operation: OperationSpec,
     /// Wheel(set), axle load and suspension.
     pub vehicle: VehicleSpec,
+    /// The characteristic curve and its fits (MODEL.md §4).
+    pub characteristic: CharacteristicSpec,
+    /// The harmonic excitation.
+    pub excitation: ExcitationSpec,
 }
 
 /// The Greenwood–Williamson surface.
@@ -194,6 +201,93 @@ impl Default for VehicleSpec {
     }
 }
 
+/// The damping model's name (MODEL.md §4.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DampingName {
+    /// Eqs. 14–17 as printed.
+    Paper,
+    /// C_t = C_a only.
+    SolidOnly,
+    /// C_t = c z_a^n + b with the section's c, n, b.
+    Given,
+}
+
+impl std::str::FromStr for DampingName {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "paper" => Ok(DampingName::Paper),
+            "solid-only" => Ok(DampingName::SolidOnly),
+            "given" => Ok(DampingName::Given),
+            _ => Err(format!(
+                "unknown damping model '{s}' (expected paper, solid-only or given)"
+            )),
+        }
+    }
+}
+
+/// The characteristic curve (MODEL.md §4.1–§4.3). Defaults come from the lubrication crate's
+/// `CharacteristicSettings::default()`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CharacteristicSpec {
+    /// How z0 is fixed: `{ rule = "film-at-wheel-weight" }`, `{ rule = "film-at-load",
+    /// load_n = … }` or `{ rule = "given", z0_m = … }`.
+    pub z0: Z0Rule,
+    /// Lower end of the load window, as a multiple of W_s.
+    pub window_low_factor: f64,
+    /// Upper end of the load window, as a multiple of W_s.
+    pub window_high_factor: f64,
+    /// Number of loads (geometric, both ends included).
+    pub curve_points: usize,
+    /// The damping model.
+    pub damping: DampingName,
+    /// c of a `given` damping law C_t = c z_a^n + b (z_a in m, C_t in N·s/m).
+    pub c: Option<f64>,
+    /// n of a `given` damping law.
+    pub n: Option<f64>,
+    /// b of a `given` damping law (N·s/m).
+    pub b: Option<f64>,
+}
+
+impl Default for CharacteristicSpec {
+    fn default() -> Self {
+        let d = CharacteristicSettings::default();
+        CharacteristicSpec {
+            z0: d.z0_rule,
+            window_low_factor: d.window_low_factor,
+            window_high_factor: d.window_high_factor,
+            curve_points: d.points,
+            damping: match d.damping {
+                DampingModel::Paper => DampingName::Paper,
+                DampingModel::SolidOnly => DampingName::SolidOnly,
+                DampingModel::Given { .. } => DampingName::Given,
+            },
+            c: None,
+            n: None,
+            b: None,
+        }
+    }
+}
+
+/// The harmonic excitation F_e cos(ω t).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ExcitationSpec {
+    /// F_n = F_e/(m g), the excitation amplitude as a multiple of the wheel's weight.
+    pub excitation_ratio: f64,
+}
+
+impl Default for ExcitationSpec {
+    fn default() -> Self {
+        ExcitationSpec {
+            excitation_ratio: 1.0,
+        }
+    }
+}
+
 /// `value` must be finite and > 0.
 pub(crate) fn positive(key: &'static str, value: f64) -> Result<f64, SweepError> {
     if !value.is_finite() {
@@ -281,7 +375,103 @@ impl Scenario {
             v.suspension_damping_n_s_per_m,
         )?;
         non_negative("vehicle.contact_loss_factor", v.contact_loss_factor)?;
+        non_negative(
+            "excitation.excitation_ratio",
+            self.excitation.excitation_ratio,
+        )?;
+        self.characteristic_settings()?;
         self.surface_si().map(|_| ())
+    }
+
+    /// The vibrating system in SI.
+    pub fn system(&self) -> SystemParams {
+        let v = &self.vehicle;
+        SystemParams {
+            mass_kg: v.wheel_mass_kg,
+            gravity_m_per_s2: v.gravity_m_per_s2,
+            static_load_n: self.static_load_n(),
+            suspension_stiffness_n_per_m: v.suspension_stiffness_n_per_m,
+            suspension_damping_n_s_per_m: v.suspension_damping_n_s_per_m,
+            loss_factor: v.contact_loss_factor,
+        }
+    }
+
+    /// The characteristic-curve settings of this scenario.
+    ///
+    /// # Errors
+    /// [`SweepError::InvalidScenario`] for a bad window, point count, z0 rule or damping law.
+    pub fn characteristic_settings(&self) -> Result<CharacteristicSettings, SweepError> {
+        let c = &self.characteristic;
+        positive("characteristic.window_low_factor", c.window_low_factor)?;
+        positive("characteristic.window_high_factor", c.window_high_factor)?;
+        if c.window_low_factor >= c.window_high_factor {
+            return Err(invalid(
+                "characteristic.window_low_factor",
+                c.window_low_factor,
+                format!(
+                    "the load window [{}, {}] W_s is empty or inverted",
+                    c.window_low_factor, c.window_high_factor
+                ),
+            ));
+        }
+        if c.curve_points < 4 {
+            return Err(invalid(
+                "characteristic.curve_points",
+                c.curve_points as f64,
+                "at least 4 points are needed to fit c z^n + b with an error estimate",
+            ));
+        }
+        match c.z0 {
+            Z0Rule::FilmAtWheelWeight => {}
+            Z0Rule::FilmAtLoad { load_n } => {
+                positive("characteristic.z0.load_n", load_n)?;
+            }
+            Z0Rule::Given { z0_m } => {
+                positive("characteristic.z0.z0_m", z0_m)?;
+            }
+        }
+        let damping = match c.damping {
+            DampingName::Paper => DampingModel::Paper,
+            DampingName::SolidOnly => DampingModel::SolidOnly,
+            DampingName::Given => {
+                let need = |key: &'static str, v: Option<f64>| match v {
+                    Some(x) if x.is_finite() => Ok(x),
+                    Some(x) => Err(invalid(key, x, "must be finite")),
+                    None => Err(SweepError::MissingScenarioValue {
+                        key,
+                        reason: "the given damping model (C_t = c z^n + b) needs c, n and b",
+                    }),
+                };
+                DampingModel::Given {
+                    c: need("characteristic.c", c.c)?,
+                    n: need("characteristic.n", c.n)?,
+                    b: need("characteristic.b", c.b)?,
+                }
+            }
+        };
+        for (key, v) in [
+            ("characteristic.c", c.c),
+            ("characteristic.n", c.n),
+            ("characteristic.b", c.b),
+        ] {
+            if let Some(x) = v {
+                if c.damping != DampingName::Given {
+                    return Err(invalid(
+                        key,
+                        x,
+                        "is only used by the given damping model (damping = given)",
+                    ));
+                }
+            }
+        }
+        Ok(CharacteristicSettings {
+            z0_rule: c.z0,
+            window_low_factor: c.window_low_factor,
+            window_high_factor: c.window_high_factor,
+            points: c.curve_points,
+            damping,
+            ..CharacteristicSettings::default()
+        })
     }
 
     /// The rough surface in SI.

@@ -170,3 +170,108 @@ fn help_explains_every_flag_with_unit_and_default() {
         );
     }
 }
+
+#[test]
+fn characterize_json_has_the_documented_keys() {
+    let o = wheelrail(&["characterize", "--json", "--damping", "solid-only"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("one JSON value");
+    for key in [
+        "z0_m",
+        "stiffness_fit",
+        "damping_fit",
+        "static_deflection_m",
+        "contact_stiffness_n_per_m",
+        "natural_frequency_rad_s",
+        "zeta1",
+        "zeta2",
+        "force_amplitude",
+        "curve",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    for key in ["k", "alpha", "r_squared", "std_errors"] {
+        assert!(v["stiffness_fit"].get(key).is_some(), "stiffness_fit.{key}");
+    }
+    for key in ["c", "n", "b", "r_squared"] {
+        assert!(v["damping_fit"].get(key).is_some(), "damping_fit.{key}");
+    }
+    let curve = v["curve"].as_array().unwrap();
+    assert_eq!(curve.len(), 40);
+    for key in [
+        "deflection_m",
+        "force_n",
+        "damping_n_s_per_m",
+        "film_thickness_m",
+        "fluid_load_ratio",
+    ] {
+        assert!(curve[0].get(key).is_some(), "curve[].{key}");
+    }
+    assert!(v["zeta1"].is_number() && v["zeta2"].is_number());
+}
+
+#[test]
+fn characterize_paper_damping_reports_the_unfittable_curve() {
+    let o = wheelrail(&["characterize", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["damping_model"], "paper");
+    assert!(v["damping_fit"].is_null());
+    assert!(v["damping_fit_error"].as_str().unwrap().contains("bound"));
+    assert!(v["zeta1"].is_null() && v["natural_frequency_rad_s"].is_number());
+}
+
+#[test]
+fn characterize_given_damping_and_its_errors() {
+    let o = wheelrail(&[
+        "characterize",
+        "--json",
+        "--damping",
+        "given",
+        "--c",
+        "9.171e4",
+        "--n",
+        "-0.2204",
+        "--b",
+        "-2.263e6",
+        "--excitation-ratio",
+        "2",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["damping_fit"]["source"], "given");
+    assert_eq!(v["damping_fit"]["n"].as_f64(), Some(-0.2204));
+    assert_eq!(v["excitation_ratio"].as_f64(), Some(2.0));
+    assert_input_error(
+        &["characterize", "--damping", "given", "--c", "1"],
+        "--n",
+        "required",
+    );
+    assert_input_error(&["characterize", "--c", "1"], "--c", "given damping model");
+    assert_input_error(
+        &["characterize", "--damping", "viscous"],
+        "--damping",
+        "unknown damping",
+    );
+    assert_input_error(
+        &[
+            "characterize",
+            "--window-low-factor",
+            "3",
+            "--window-high-factor",
+            "1",
+        ],
+        "--window-low-factor",
+        "inverted",
+    );
+    assert_input_error(
+        &["characterize", "--curve-points", "2"],
+        "--curve-points",
+        "at least 4",
+    );
+    assert_input_error(
+        &["characterize", "--excitation-ratio", "-1"],
+        "--excitation-ratio",
+        "non-negative",
+    );
+}

@@ -6,7 +6,7 @@
 
 use clap::Args;
 use wheelrail_lubrication::MediumPreset;
-use wheelrail_sweep::{MediumSpec, Scenario};
+use wheelrail_sweep::{DampingName, MediumSpec, Scenario};
 
 /// Flags that override the MODEL.md §1 scenario.
 #[derive(Args, Debug, Clone, Default)]
@@ -44,6 +44,80 @@ pub struct ScenarioArgs {
     /// Axle load P0 as a mass, t.
     #[arg(long, value_name = "T", allow_negative_numbers = true)]
     pub axle_load_t: Option<f64>,
+    /// Suspension stiffness k1, N/m (not published: chosen).
+    #[arg(long, value_name = "N_PER_M", allow_negative_numbers = true)]
+    pub suspension_stiffness_n_per_m: Option<f64>,
+    /// Suspension damping c1, N·s/m (not published: chosen).
+    #[arg(long, value_name = "N_S_PER_M", allow_negative_numbers = true)]
+    pub suspension_damping_n_s_per_m: Option<f64>,
+    /// Loss factor η_c of the solid contact, Eq. 15 (not published: chosen).
+    #[arg(long, value_name = "ETA", allow_negative_numbers = true)]
+    pub contact_loss_factor: Option<f64>,
+}
+
+/// Flags of the characteristic curve (MODEL.md §4) and the excitation.
+#[derive(Args, Debug, Clone, Default)]
+pub struct CharacteristicArgs {
+    /// Damping model: paper (Eqs. 14–17 as printed), solid-only (C_t = C_a) or given (C_t = c z^n + b
+    /// with --c, --n, --b).
+    #[arg(long, value_name = "MODEL", value_parser = parse_damping)]
+    pub damping: Option<DampingName>,
+    /// c of the given damping law C_t = c z_a^n + b (z_a in m, C_t in N·s/m).
+    #[arg(long, value_name = "C", allow_negative_numbers = true)]
+    pub c: Option<f64>,
+    /// n of the given damping law (dimensionless exponent).
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub n: Option<f64>,
+    /// b of the given damping law, N·s/m.
+    #[arg(long, value_name = "B", allow_negative_numbers = true)]
+    pub b: Option<f64>,
+    /// Lower end of the characteristic's load window, as a multiple of W_s.
+    #[arg(long, value_name = "FACTOR", allow_negative_numbers = true)]
+    pub window_low_factor: Option<f64>,
+    /// Upper end of the load window, as a multiple of W_s.
+    #[arg(long, value_name = "FACTOR", allow_negative_numbers = true)]
+    pub window_high_factor: Option<f64>,
+    /// Number of loads on the characteristic curve (geometric sequence).
+    #[arg(long, value_name = "N")]
+    pub curve_points: Option<usize>,
+    /// Excitation ratio F_n = F_e/(m g), dimensionless.
+    #[arg(long, value_name = "FN", allow_negative_numbers = true)]
+    pub excitation_ratio: Option<f64>,
+}
+
+fn parse_damping(s: &str) -> Result<DampingName, String> {
+    s.parse()
+}
+
+impl CharacteristicArgs {
+    /// Applies the flags that were given to `s`.
+    pub fn apply(&self, s: &mut Scenario) {
+        let c = &mut s.characteristic;
+        if let Some(d) = self.damping {
+            c.damping = d;
+        }
+        if self.c.is_some() {
+            c.c = self.c;
+        }
+        if self.n.is_some() {
+            c.n = self.n;
+        }
+        if self.b.is_some() {
+            c.b = self.b;
+        }
+        if let Some(v) = self.window_low_factor {
+            c.window_low_factor = v;
+        }
+        if let Some(v) = self.window_high_factor {
+            c.window_high_factor = v;
+        }
+        if let Some(v) = self.curve_points {
+            c.curve_points = v;
+        }
+        if let Some(v) = self.excitation_ratio {
+            s.excitation.excitation_ratio = v;
+        }
+    }
 }
 
 fn parse_medium(s: &str) -> Result<MediumPreset, String> {
@@ -77,6 +151,15 @@ impl ScenarioArgs {
         set(&mut s.geometry.nominal_area_m2, self.nominal_area_m2);
         set(&mut s.vehicle.wheel_mass_kg, self.wheel_mass_kg);
         set(&mut s.vehicle.axle_load_t, self.axle_load_t);
+        set(
+            &mut s.vehicle.suspension_stiffness_n_per_m,
+            self.suspension_stiffness_n_per_m,
+        );
+        set(
+            &mut s.vehicle.suspension_damping_n_s_per_m,
+            self.suspension_damping_n_s_per_m,
+        );
+        set(&mut s.vehicle.contact_loss_factor, self.contact_loss_factor);
         if let Some(m) = self.medium {
             s.operation.medium = MediumSpec::Preset(m);
         }

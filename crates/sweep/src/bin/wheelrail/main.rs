@@ -6,6 +6,7 @@
 //! the reason; a computation that fails exits with status 1 and a one-line message.
 
 mod args;
+mod characterize;
 mod loadshare;
 mod output;
 
@@ -25,6 +26,9 @@ struct Cli {
 enum Command {
     /// Load sharing between the liquid film and the asperities at one load (MODEL.md §3).
     Loadshare(loadshare::LoadshareArgs),
+    /// Force–deflection and damping characteristics, their power-law fits and the dimensionless
+    /// parameters of the equation of motion (MODEL.md §4, §5.1).
+    Characterize(characterize::CharacterizeArgs),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +42,7 @@ fn main() -> ExitCode {
     };
     let result = match cli.command {
         Command::Loadshare(a) => loadshare::run(&a),
+        Command::Characterize(a) => characterize::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

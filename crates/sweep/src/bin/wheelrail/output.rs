@@ -21,6 +21,10 @@ impl Failure {
             SweepError::InvalidScenario { key, value, reason } => {
                 Failure::Input(format!("{} {value}: {reason}", crate::args::flag_of(key)))
             }
+            SweepError::MissingScenarioValue { key, reason } => Failure::Input(format!(
+                "{} is required: {reason}",
+                crate::args::flag_of(key)
+            )),
             other => Failure::Compute(one_line(&other.to_string())),
         }
     }
