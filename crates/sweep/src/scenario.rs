@@ -114,7 +114,7 @@ impl Default for GeometrySpec {
 
 /// A liquid: a preset name or custom properties.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
+#[serde(untagged, try_from = "RawMedium")]
 pub enum MediumSpec {
     /// `medium = "water" | "leaf-juice" | "oil"`.
     Preset(MediumPreset),
@@ -135,6 +135,25 @@ pub struct CustomMedium {
     pub density_kg_m3: f64,
     /// Pressure–viscosity coefficient κ (1/Pa).
     pub pressure_viscosity_per_pa: f64,
+}
+
+/// What a file may hold for `medium`, before the preset name is checked.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawMedium {
+    Name(String),
+    Custom(CustomMedium),
+}
+
+impl TryFrom<RawMedium> for MediumSpec {
+    type Error = String;
+
+    fn try_from(raw: RawMedium) -> Result<Self, String> {
+        match raw {
+            RawMedium::Name(n) => n.parse().map(MediumSpec::Preset),
+            RawMedium::Custom(c) => Ok(MediumSpec::Custom(c)),
+        }
+    }
 }
 
 impl MediumSpec {
@@ -558,5 +577,87 @@ impl Scenario {
         self.operation
             .load_kn
             .map_or_else(|| self.static_load_n(), |kn| kn * KN_TO_N)
+    }
+}
+
+/// A scenario file that could not be used: the file, and what is wrong with it.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ScenarioFileError {
+    /// The file could not be read.
+    #[error("{path}: {source}")]
+    Read {
+        /// The file.
+        path: String,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// The file is not valid TOML for a scenario (syntax, an unknown key, a wrong type).
+    #[error("{path}: {message}")]
+    Parse {
+        /// The file.
+        path: String,
+        /// The parser's message, on one line (it names the key and the line).
+        message: String,
+    },
+    /// A value is out of range.
+    #[error("{path}: {source}")]
+    Invalid {
+        /// The file.
+        path: String,
+        /// The key and the reason.
+        source: SweepError,
+    },
+}
+
+impl Scenario {
+    /// Parses and validates a TOML scenario; `origin` names the source in errors.
+    ///
+    /// # Errors
+    /// [`ScenarioFileError::Parse`] for malformed TOML, unknown keys or wrong types;
+    /// [`ScenarioFileError::Invalid`] for values out of range.
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, ScenarioFileError> {
+        let scenario: Scenario = toml::from_str(text).map_err(|e| ScenarioFileError::Parse {
+            path: origin.to_owned(),
+            message: one_line_toml_error(&e, text),
+        })?;
+        scenario
+            .validate()
+            .map_err(|source| ScenarioFileError::Invalid {
+                path: origin.to_owned(),
+                source,
+            })?;
+        Ok(scenario)
+    }
+
+    /// Reads, parses and validates a TOML scenario file.
+    ///
+    /// # Errors
+    /// As [`Scenario::from_toml_str`], and [`ScenarioFileError::Read`] when the file cannot be read.
+    pub fn load(path: &std::path::Path) -> Result<Self, ScenarioFileError> {
+        let origin = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioFileError::Read {
+            path: origin.clone(),
+            source,
+        })?;
+        Self::from_toml_str(&text, &origin)
+    }
+
+    /// The scenario as TOML (every key, defaults included).
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string(self).unwrap_or_else(|e| format!("# cannot serialise the scenario: {e}\n"))
+    }
+}
+
+/// toml's messages span several lines (a source excerpt with a caret); keep the location and the
+/// reason on one line.
+fn one_line_toml_error(e: &toml::de::Error, text: &str) -> String {
+    let reason = e.message().split_whitespace().collect::<Vec<_>>().join(" ");
+    match e.span() {
+        Some(span) => {
+            let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
+            format!("line {line}: {reason}")
+        }
+        None => reason,
     }
 }

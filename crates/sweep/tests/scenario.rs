@@ -1,0 +1,99 @@
+//! Scenario files: every key optional with its MODEL.md §1 default, unknown keys rejected, and
+//! errors that name the file, the key and the reason.
+use wheelrail_sweep::{DampingName, MediumSpec, Scenario, scenario::ScenarioFileError};
+
+#[test]
+fn empty_file_is_the_default_scenario() {
+    let s = Scenario::from_toml_str("", "empty.toml").unwrap();
+    assert_eq!(s, Scenario::default());
+    // MODEL.md §1: W_s = m g + P0 g = 141 391.53 N
+    assert!((s.static_load_n() - 141_391.53).abs() < 1e-6);
+}
+
+#[test]
+fn round_trip_through_toml() {
+    let mut s = Scenario::default();
+    s.surface.sigma_um = 0.25;
+    s.operation.medium = MediumSpec::Custom(wheelrail_sweep::CustomMedium {
+        name: "glycol".into(),
+        inlet_viscosity_pa_s: 0.02,
+        density_kg_m3: 1110.0,
+        pressure_viscosity_per_pa: 1.5e-8,
+    });
+    s.characteristic.damping = DampingName::Given;
+    s.characteristic.c = Some(1e4);
+    s.characteristic.n = Some(-0.3);
+    s.characteristic.b = Some(-1e5);
+    let text = s.to_toml_string();
+    let back = Scenario::from_toml_str(&text, "roundtrip.toml").unwrap();
+    assert_eq!(back, s, "{text}");
+}
+
+#[test]
+fn sections_and_presets_parse() {
+    let text = r#"
+[surface]
+sigma_um = 0.5
+[operation]
+speed_kmh = 250
+medium = "leaf-juice"
+[characteristic]
+damping = "solid-only"
+z0 = { rule = "given", z0_m = 1.2e-6 }
+"#;
+    let s = Scenario::from_toml_str(text, "case.toml").unwrap();
+    assert!((s.surface.sigma_um - 0.5).abs() < 1e-15);
+    assert_eq!(s.operation.medium.label(), "leaf-juice");
+    assert_eq!(s.characteristic.damping, DampingName::SolidOnly);
+}
+
+fn parse_error(text: &str) -> String {
+    match Scenario::from_toml_str(text, "bad.toml") {
+        Err(e @ (ScenarioFileError::Parse { .. } | ScenarioFileError::Invalid { .. })) => {
+            let msg = e.to_string();
+            assert_eq!(msg.lines().count(), 1, "{msg}");
+            assert!(msg.starts_with("bad.toml: "), "{msg}");
+            msg
+        }
+        other => panic!("expected an error, got {other:?}"),
+    }
+}
+
+#[test]
+fn errors_name_the_file_the_key_and_the_reason() {
+    let m = parse_error("[surface]\nsigma_um = -1\n");
+    assert!(
+        m.contains("surface.sigma_um") && m.contains("must be positive"),
+        "{m}"
+    );
+    let m = parse_error("[surface]\nroughness = 0.4\n");
+    assert!(m.contains("roughness") && m.contains("line 2"), "{m}");
+    let m = parse_error("[surfaces]\n");
+    assert!(m.contains("surfaces"), "{m}");
+    let m = parse_error("[operation]\nspeed_kmh = \"fast\"\n");
+    assert!(m.contains("line 2"), "{m}");
+    let m = parse_error("[operation]\nmedium = \"juice\"\n");
+    assert!(
+        m.contains("unknown medium 'juice'") && m.contains("line 2"),
+        "{m}"
+    );
+    let m = parse_error("[surface]\nsigma_um = 0.05\n");
+    assert!(
+        m.contains("surface.sigma_um") && m.contains("imaginary"),
+        "{m}"
+    );
+    let m = parse_error("[characteristic]\ndamping = \"given\"\nc = 1.0\n");
+    assert!(
+        m.contains("characteristic.n") && m.contains("missing"),
+        "{m}"
+    );
+    let m = parse_error("[characteristic]\nwindow_low_factor = 2\nwindow_high_factor = 1\n");
+    assert!(m.contains("characteristic.window_low_factor"), "{m}");
+}
+
+#[test]
+fn missing_file_is_a_read_error() {
+    let e = Scenario::load(std::path::Path::new("/nonexistent/wheelrail.toml")).unwrap_err();
+    assert!(matches!(e, ScenarioFileError::Read { .. }));
+    assert!(e.to_string().starts_with("/nonexistent/wheelrail.toml: "));
+}
