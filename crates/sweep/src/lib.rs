@@ -17,6 +17,7 @@
 #![warn(missing_docs)]
 
 mod error;
+pub mod plot;
 mod report;
 pub mod scenario;
 
