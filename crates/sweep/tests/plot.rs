@@ -470,7 +470,10 @@ fn invalid_descriptions_are_typed_errors() {
     // An unwritable path is an I/O error naming the file.
     let missing = Path::new("/nonexistent-wheelrail-dir/fig.svg");
     match render_svg(&Figure::single("f", ok_panel()), missing) {
-        Err(PlotError::Io { path, .. }) => assert_eq!(path, missing),
+        Err(PlotError::Io { path, kind, .. }) => {
+            assert_eq!(path, missing);
+            assert_eq!(kind, std::io::ErrorKind::NotFound);
+        }
         other => panic!("expected Io, got {other:?}"),
     }
     assert!(matches!(
@@ -480,6 +483,94 @@ fn invalid_descriptions_are_typed_errors() {
         ),
         Err(PlotError::Drawing { .. })
     ));
+}
+
+#[test]
+fn auto_legend_avoids_the_data() {
+    // Per the documented rule, Auto takes the first of upper right, upper left, lower right, ...
+    // whose box covers the fewest data. A rising diagonal crosses the upper right and lower left
+    // corners, so upper left wins; a falling one crosses upper left and lower right, so upper
+    // right is free.
+    let legend_of = |points: Vec<(f64, f64)>| {
+        let panel = Panel::new("d", Axis::linear("x (m)"), Axis::linear("y (m)"))
+            .with_series(Series::line("diagonal", points));
+        render_svg_string(&Figure::single("f", panel))
+            .unwrap()
+            .1
+            .panels[0]
+            .legend
+    };
+    let rising: Vec<(f64, f64)> = (0..=50).map(|i| (f64::from(i), f64::from(i))).collect();
+    let falling: Vec<(f64, f64)> = (0..=50)
+        .map(|i| (f64::from(i), f64::from(50 - i)))
+        .collect();
+    assert_eq!(legend_of(rising), LegendPosition::UpperLeft);
+    assert_eq!(legend_of(falling), LegendPosition::UpperRight);
+}
+
+#[test]
+fn outside_legend_narrows_the_plot() {
+    let ramp: Vec<(f64, f64)> = (0..=10).map(|i| (f64::from(i), f64::from(i))).collect();
+    let panel = |legend| {
+        Panel::new("o", Axis::linear("x (m)"), Axis::linear("y (m)"))
+            .with_series(Series::line("a long legend label for a ramp", ramp.clone()))
+            .with_legend(legend)
+    };
+    // The right end of the x axis (the last bold vertical grid line sits at x = 10).
+    let last_grid_x = |svg: &str| -> i32 {
+        svg.lines()
+            .filter(|l| l.starts_with("<line") && l.contains("#DEDEDE"))
+            .filter_map(|l| {
+                let x1 = l
+                    .split("x1=\"")
+                    .nth(1)?
+                    .split('"')
+                    .next()?
+                    .parse::<i32>()
+                    .ok()?;
+                let x2 = l
+                    .split("x2=\"")
+                    .nth(1)?
+                    .split('"')
+                    .next()?
+                    .parse::<i32>()
+                    .ok()?;
+                (x1 == x2).then_some(x1)
+            })
+            .max()
+            .unwrap_or(0)
+    };
+    let (inside, r_in) =
+        render_svg_string(&Figure::single("f", panel(LegendPosition::UpperLeft))).unwrap();
+    let (outside, r_out) =
+        render_svg_string(&Figure::single("f", panel(LegendPosition::OutsideRight))).unwrap();
+    assert_eq!(r_in.panels[0].legend, LegendPosition::UpperLeft);
+    assert_eq!(r_out.panels[0].legend, LegendPosition::OutsideRight);
+    assert!(in_svg(&outside, "a long legend label for a ramp"));
+    let (a, b) = (last_grid_x(&inside), last_grid_x(&outside));
+    assert!(
+        b + 150 < a,
+        "the plot narrows by the legend width: x = 10 at {a} px inside, {b} px outside"
+    );
+}
+
+#[test]
+fn overcrowded_panels_are_typed_errors() {
+    let mut panel = Panel::new("crowded", Axis::linear("x (m)"), Axis::linear("y (m)"));
+    for i in 0..30 {
+        panel = panel.with_note(format!("note line {i}"));
+    }
+    match render_svg_string(&Figure::single("f", panel)) {
+        Err(PlotError::PanelTooCrowded {
+            panel: 0,
+            used_px,
+            available_px,
+            ..
+        }) => {
+            assert!(used_px > 0.45 * available_px);
+        }
+        other => panic!("expected PanelTooCrowded, got {other:?}"),
+    }
 }
 
 #[test]

@@ -29,7 +29,7 @@ impl fmt::Display for AxisId {
 /// Why a figure could not be rendered. Data problems (NaN, ±∞, non-positive values on a log
 /// axis, empty series or panels) are not errors: they are skipped and reported in
 /// [`RenderReport`]. These are errors in the figure description itself, or in writing it out.
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum PlotError {
     /// The image size is zero or larger than [`MAX_SIZE_PX`](super::MAX_SIZE_PX) on a side.
@@ -52,6 +52,19 @@ pub enum PlotError {
         /// Number of panels given.
         panels: usize,
         /// Why it is rejected.
+        reason: &'static str,
+    },
+    /// A panel's title, notes, tick labels and margins leave too little room for its plot
+    /// (shorten the notes, or enlarge the figure).
+    #[error("panel {panel}: {reason} ({used_px:.0} of {available_px:.0} px used)")]
+    PanelTooCrowded {
+        /// Panel index (row-major, from 0).
+        panel: usize,
+        /// Pixels taken by the decorations.
+        used_px: f64,
+        /// Pixels of the panel cell in that direction.
+        available_px: f64,
+        /// What is too large.
         reason: &'static str,
     },
     /// An explicit axis range is not finite, not increasing, or not positive on a log axis.
@@ -104,14 +117,16 @@ pub enum PlotError {
         /// plotters' description.
         message: String,
     },
-    /// Writing the SVG file failed.
-    #[error("cannot write {}: {source}", path.display())]
+    /// Writing the SVG file failed. The I/O error is kept as its kind and text so that this
+    /// type stays `Clone + PartialEq` and can be wrapped by the pipeline's error.
+    #[error("cannot write {}: {message}", path.display())]
     Io {
         /// The file.
         path: PathBuf,
-        /// The I/O error.
-        #[source]
-        source: std::io::Error,
+        /// The I/O error kind.
+        kind: std::io::ErrorKind,
+        /// The I/O error text.
+        message: String,
     },
 }
 

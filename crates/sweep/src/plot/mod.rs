@@ -49,12 +49,26 @@
 //!
 //! Use the same [`SeriesColor`] for the up sweep, the down sweep and the branch of one case (one
 //! speed, one excitation level, one medium), and different palette entries across cases. Dashes
-//! are reserved for instability, which is why the down sweep is dotted. When a panel has unstable
-//! branches, add one legend-only entry to explain the dashes —
-//! `Series::unstable("unstable", vec![]).with_color(SeriesColor::BLACK)`: a series without points
-//! draws nothing but its legend line. Markers sharing label, shape and colour share one legend
-//! entry. Say which track a panel shows (the paper's fits, or our pipeline and its damping
-//! model) in a panel note.
+//! are reserved for instability, which is why the down sweep is dotted. Markers sharing label,
+//! shape and colour share one legend entry. Say which track a panel shows (the paper's fits, or
+//! our pipeline and its damping model) in a panel note.
+//!
+//! A series without points draws nothing but its legend line, which makes black *key* entries:
+//! in a dense response panel (Figs. 9–11), label only the branch of each case (`"200 km/h"`), give
+//! the sweeps empty labels, and add the keys once per panel, with the legend outside the plot:
+//!
+//! ```
+//! use wheelrail_sweep::plot::{LegendPosition, Panel, Series, SeriesColor};
+//!
+//! fn add_keys(panel: Panel) -> Panel {
+//!     let black = SeriesColor::BLACK;
+//!     panel
+//!         .with_series(Series::sweep_up("sweep up", vec![]).with_color(black))
+//!         .with_series(Series::sweep_down("sweep down", vec![]).with_color(black))
+//!         .with_series(Series::unstable("unstable", vec![]).with_color(black))
+//!         .with_legend(LegendPosition::OutsideRight)
+//! }
+//! ```
 //!
 //! Axis labels must end with the unit in parentheses, `"deflection z_a (µm)"`, and `"(–)"` for a
 //! dimensionless quantity such as `"Ω (–)"`; a label without one is an
@@ -99,6 +113,7 @@ pub use model::{
     Scale, Series, SeriesColor, SeriesStyle, Shape, Stroke, TITLE_HEIGHT_PX,
 };
 pub use render::{
-    MAX_LINE_WIDTH_PX, MAX_SIZE_PX, MIN_CELL_PX, render_png, render_svg, render_svg_string,
+    MAX_LINE_WIDTH_PX, MAX_SIZE_PX, MIN_CELL_PX, MIN_PLOT_PX, render_png, render_svg,
+    render_svg_string,
 };
 pub use ticks::{AUTO_MARGIN_FRACTION, MAX_ABS_COORDINATE, MIN_RELATIVE_SPAN};

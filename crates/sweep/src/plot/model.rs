@@ -651,6 +651,9 @@ pub enum LegendPosition {
     MiddleRight,
     /// Left edge, centred.
     MiddleLeft,
+    /// Outside the plot, to its right, top-aligned: the plot narrows to make room. For dense
+    /// panels (Figs. 9–11) where no inside position is free.
+    OutsideRight,
     /// No legend.
     Hidden,
 }

@@ -27,6 +27,9 @@ pub const MAX_SIZE_PX: u32 = 16_384;
 pub const MAX_LINE_WIDTH_PX: u32 = 20;
 /// Smallest panel cell, `(width, height)` in pixels, that the layout can draw in.
 pub const MIN_CELL_PX: (u32, u32) = (200, 150);
+/// Smallest plot area (inside the axes), `(width, height)` in pixels, left after the panel's
+/// title, notes, tick labels and margins.
+pub const MIN_PLOT_PX: (f64, f64) = (60.0, 40.0);
 
 /// DejaVu Sans 2.37 (Bitstream Vera derivative, free licence: assets/fonts/LICENSE-DejaVu.txt),
 /// embedded so that rendering never depends on the fonts of the machine.
@@ -71,9 +74,10 @@ pub fn render_svg_string(figure: &Figure) -> Result<(String, RenderReport), Plot
 /// As [`render_svg_string`], plus [`PlotError::Io`] when the file cannot be written.
 pub fn render_svg(figure: &Figure, path: &Path) -> Result<RenderReport, PlotError> {
     let (svg, report) = render_svg_string(figure)?;
-    std::fs::write(path, svg).map_err(|source| PlotError::Io {
+    std::fs::write(path, svg).map_err(|e| PlotError::Io {
         path: path.to_path_buf(),
-        source,
+        kind: e.kind(),
+        message: e.to_string(),
     })?;
     Ok(report)
 }
@@ -867,10 +871,10 @@ where
 {
     let (img_w, img_h) = root.dim_in_pixel();
     let (img_w, img_h) = (f64::from(img_w), f64::from(img_h));
-    let layout_error = |reason| PlotError::InvalidLayout {
-        rows: 0,
-        cols: 0,
-        panels: index + 1,
+    let crowded = |used_px: f64, available_px: f64, reason| PlotError::PanelTooCrowded {
+        panel: index,
+        used_px,
+        available_px,
         reason,
     };
 
@@ -903,10 +907,21 @@ where
     }
     let header = y - cell.y0;
     if header > 0.45 * cell.h {
-        return Err(layout_error(
-            "panel title and notes take more than 45 % of the panel height",
+        return Err(crowded(
+            header,
+            cell.h,
+            "the panel title and notes take more than 45 % of the panel height",
         ));
     }
+
+    // The legend entries; a legend outside the plot takes its width from the plot.
+    let entries = legend_entries(prepared);
+    let show_legend = !entries.is_empty() && panel.legend != LegendPosition::Hidden;
+    let outside_w = if show_legend && panel.legend == LegendPosition::OutsideRight {
+        legend_box(root, &entries, m)?.0 + 0.5 * m.pad
+    } else {
+        0.0
+    };
 
     // Label areas, from the tick labels they will hold.
     let tick_style = font(m.tick);
@@ -924,7 +939,7 @@ where
         y_label_w = y_label_w.max(text_size(root, l, &tick_style)?.0);
     }
     let y_area = axis_h + 0.7 * m.pad + y_label_w + label_dist;
-    let plot_w_est = cell.w - 2.0 * m.pad - y_area - 2.0 * m.tick;
+    let plot_w_est = cell.w - 2.0 * m.pad - y_area - 2.0 * m.tick - outside_w;
     let x_target = (plot_w_est / (6.0 * m.tick)).floor().clamp(3.0, 10.0) as usize;
     let x_ticks = Ticks::new(&prepared.x, x_target);
     let last_x_w = match x_ticks.major.last() {
@@ -933,12 +948,21 @@ where
     };
     let right_margin = m.pad.max(0.5 * last_x_w + 0.3 * m.pad);
     let left = cell.x0 + 1.0 * m.pad;
-    let right = cell.x0 + cell.w - right_margin;
+    let right = cell.x0 + cell.w - right_margin - outside_w;
     let top = cell.y0 + header + top_margin;
     let bottom = cell.y0 + cell.h - 0.8 * m.pad;
-    if right - left - y_area < 60.0 || bottom - top - x_area < 40.0 {
-        return Err(layout_error(
-            "the plot area left inside the panel is too small",
+    if right - left - y_area < MIN_PLOT_PX.0 {
+        return Err(crowded(
+            cell.w - (right - left - y_area),
+            cell.w,
+            "tick labels and margins leave a plot narrower than MIN_PLOT_PX",
+        ));
+    }
+    if bottom - top - x_area < MIN_PLOT_PX.1 {
+        return Err(crowded(
+            cell.h - (bottom - top - x_area),
+            cell.h,
+            "title, notes, labels and margins leave a plot lower than MIN_PLOT_PX",
         ));
     }
     let area = root.margin(
@@ -1032,11 +1056,19 @@ where
     .map_err(drawing_error)?;
 
     // Legend.
-    let entries = legend_entries(prepared);
-    if entries.is_empty() || panel.legend == LegendPosition::Hidden {
+    if !show_legend {
         return Ok(LegendPosition::Hidden);
     }
-    draw_legend(root, &entries, panel.legend, (px, py), &occupied, m)
+    let outside_x = f64::from(px.end) + right_margin;
+    draw_legend(
+        root,
+        &entries,
+        panel.legend,
+        (px, py),
+        outside_x,
+        &occupied,
+        m,
+    )
 }
 
 /// Pixel samples along a pixel polyline, every 3 px, for the legend placement score.
@@ -1090,14 +1122,12 @@ fn legend_entries(prepared: &PreparedPanel) -> Vec<LegendEntry> {
     entries
 }
 
-fn draw_legend<DB: DrawingBackend>(
+/// The legend box size `(width, height)` in pixels.
+fn legend_box<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     entries: &[LegendEntry],
-    position: LegendPosition,
-    (px, py): (std::ops::Range<i32>, std::ops::Range<i32>),
-    occupied: &[(f64, f64)],
     m: &Metrics,
-) -> Result<LegendPosition, PlotError>
+) -> Result<(f64, f64), PlotError>
 where
     DB::ErrorType: 'static,
 {
@@ -1106,11 +1136,32 @@ where
     for e in entries {
         text_w = text_w.max(text_size(root, &e.label, &style)?.0);
     }
+    let pad = 0.5 * m.legend;
+    let box_w = pad + 2.6 * m.legend + 0.6 * m.legend + text_w + pad;
+    let box_h = 2.0 * pad + 1.5 * m.legend * entries.len() as f64;
+    Ok((box_w, box_h))
+}
+
+/// Draws the legend inside the plot area `(px, py)` at `position`, or, for
+/// [`LegendPosition::OutsideRight`], with its left edge at `outside_x`.
+#[allow(clippy::too_many_arguments)]
+fn draw_legend<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    entries: &[LegendEntry],
+    position: LegendPosition,
+    (px, py): (std::ops::Range<i32>, std::ops::Range<i32>),
+    outside_x: f64,
+    occupied: &[(f64, f64)],
+    m: &Metrics,
+) -> Result<LegendPosition, PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    let style = font(m.legend);
+    let (box_w, box_h) = legend_box(root, entries, m)?;
     let row_h = 1.5 * m.legend;
     let pad = 0.5 * m.legend;
     let icon_w = 2.6 * m.legend;
-    let box_w = pad + icon_w + 0.6 * m.legend + text_w + pad;
-    let box_h = 2.0 * pad + row_h * entries.len() as f64;
     let inset = 0.6 * m.pad;
     let (x0, x1) = (f64::from(px.start) + inset, f64::from(px.end) - inset);
     let (y0, y1) = (f64::from(py.start) + inset, f64::from(py.end) - inset);
@@ -1129,6 +1180,7 @@ where
             LegendPosition::LowerMiddle => (centre_x, lower),
             LegendPosition::MiddleRight => (right, middle),
             LegendPosition::MiddleLeft => (left, middle),
+            LegendPosition::OutsideRight => (outside_x, f64::from(py.start)),
             LegendPosition::UpperRight | LegendPosition::Auto | LegendPosition::Hidden => {
                 (right, upper)
             }
