@@ -93,7 +93,7 @@
 //! # Output
 //!
 //! SVG text is `<text>` elements in the `sans-serif` family; PNG text is rasterised from DejaVu
-//! Sans, embedded in the binary (assets/fonts, with its licence), so nothing depends on the fonts
+//! Sans, embedded in the binary (crates/sweep/assets/fonts, with its licence), so nothing depends on the fonts
 //! of the machine. The layout uses the embedded font's metrics for both. The same `Figure` gives
 //! byte-identical SVG every time. Sizes of text, symbols, ticks and dashes scale with the panel
 //! cell, designed for cells of [`PANEL_WIDTH_PX`] × [`PANEL_HEIGHT_PX`].

@@ -31,9 +31,9 @@ pub const MIN_CELL_PX: (u32, u32) = (200, 150);
 /// title, notes, tick labels and margins.
 pub const MIN_PLOT_PX: (f64, f64) = (60.0, 40.0);
 
-/// DejaVu Sans 2.37 (Bitstream Vera derivative, free licence: assets/fonts/LICENSE-DejaVu.txt),
+/// DejaVu Sans 2.37 (Bitstream Vera derivative, free licence: crates/sweep/assets/fonts/LICENSE-DejaVu.txt),
 /// embedded so that rendering never depends on the fonts of the machine.
-static DEJAVU_SANS: &[u8] = include_bytes!("../../../../assets/fonts/DejaVuSans.ttf");
+static DEJAVU_SANS: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
 /// Registers the embedded font as plotters' `sans-serif` family, once per process.
 fn ensure_font() -> Result<(), PlotError> {
