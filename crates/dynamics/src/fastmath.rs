@@ -1,0 +1,171 @@
+//! A fast, accurate `s^n` (fixed `n`, `s > 0`) for the integrators' hot loop.
+//!
+//! The Taylor model needs the damping factor `(1+Z)^n` at every RK4 stage, and two of the four
+//! evaluations per step sit on the step's critical dependency chain. glibc's `pow` (an opaque call)
+//! made RK4 run at 6.6 million steps per second; an inlined `exp(n ln s)` of our own, without FMA
+//! (the baseline x86-64 target has none), was slower still (its latency is ~130 cycles). Since `n` is
+//! fixed for a model, this version precomputes `s_i^n` on a log-uniform grid of nodes and corrects
+//! with the binomial series:
+//!
+//! `s^n = s_i^n (1 + r)^n`, `r = (s − s_i)/s_i`, `(1 + r)^n = Σ_{k=0}^{6} C(n, k) r^k`.
+//!
+//! The nodes are the midpoints of the cells that share `s`'s sign, exponent and top 8 mantissa bits,
+//! so the cell index is `bits(s) >> 44` and `|r| ≤ 2^-9`; for `|n| ≤ 4` the truncation error
+//! `|C(n,7)| r^7` is below 1.3e-17. The table covers `s ∈ [2^-8, 2^4)` (12 octaves, 3072 cells);
+//! outside it, or for `|n| > 4`, `powf` is used. The table entries are `powf(s_i, n)` and `1/s_i`,
+//! computed once per model, deterministically. The tests bound the error against `powf` by 1e-15
+//! relative.
+
+use std::sync::Arc;
+
+/// Mantissa bits kept in the cell index.
+const CELL_BITS: u32 = 8;
+/// Shift that leaves sign, exponent and `CELL_BITS` mantissa bits.
+const SHIFT: u32 = 52 - CELL_BITS;
+/// Smallest tabulated `s` (a power of two).
+const S_MIN: f64 = 1.0 / 256.0;
+/// Number of tabulated octaves (`s < S_MIN · 2^OCTAVES = 16`).
+const OCTAVES: u64 = 12;
+/// Number of cells.
+const CELLS: u64 = OCTAVES << CELL_BITS;
+/// Largest `|n|` handled by the series (see the truncation bound above).
+const N_MAX: f64 = 4.0;
+
+/// `s ↦ s^n` for one fixed exponent `n`.
+#[derive(Clone)]
+pub(crate) struct PowTable {
+    n: f64,
+    /// `C(n, k)` for `k = 1..=6`.
+    binomial: [f64; 6],
+    /// `[s_i^n, 1/s_i]` per cell; empty when `|n| > N_MAX` or `n = 0` (no table needed).
+    cells: Arc<[[f64; 2]]>,
+}
+
+impl std::fmt::Debug for PowTable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PowTable")
+            .field("n", &self.n)
+            .field("cells", &self.cells.len())
+            .finish()
+    }
+}
+
+/// The cell index base: `bits(S_MIN) >> SHIFT`.
+const BASE: u64 = S_MIN.to_bits() >> SHIFT;
+
+/// The node (cell midpoint) of the cell holding `bits`.
+#[inline(always)]
+fn node_of(bits: u64) -> f64 {
+    f64::from_bits((bits & !((1u64 << SHIFT) - 1)) | (1u64 << (SHIFT - 1)))
+}
+
+impl PowTable {
+    /// The table for exponent `n` (finite).
+    pub(crate) fn new(n: f64) -> Self {
+        let mut binomial = [0.0; 6];
+        let mut c = 1.0;
+        for (k, b) in binomial.iter_mut().enumerate() {
+            // C(n, k+1) = C(n, k) (n − k)/(k + 1)
+            c *= (n - k as f64) / (k as f64 + 1.0);
+            *b = c;
+        }
+        let cells: Arc<[[f64; 2]]> = if n == 0.0 || n.abs() > N_MAX {
+            Arc::from(Vec::new())
+        } else {
+            (0..CELLS)
+                .map(|i| {
+                    let s = node_of((BASE + i) << SHIFT);
+                    [s.powf(n), 1.0 / s]
+                })
+                .collect()
+        };
+        Self { n, binomial, cells }
+    }
+
+    /// `s^n` for `s > 0` (any other `s` gives `powf`'s answer).
+    #[inline(always)]
+    pub(crate) fn pow(&self, s: f64) -> f64 {
+        let bits = s.to_bits();
+        let i = (bits >> SHIFT).wrapping_sub(BASE) as usize;
+        if let Some(&[p, inv]) = self.cells.get(i) {
+            let r = (s - node_of(bits)) * inv;
+            let [c1, c2, c3, c4, c5, c6] = self.binomial;
+            // 1 + c1 r + … + c6 r^6, Estrin's scheme (short dependency chain).
+            let r2 = r * r;
+            let r4 = r2 * r2;
+            let low = c1 * r + r2 * (c2 + c3 * r);
+            let high = r4 * ((c4 + c5 * r) + c6 * r2);
+            p + p * (low + high)
+        } else if self.n == 0.0 {
+            1.0
+        } else {
+            s.powf(self.n)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rel(a: f64, b: f64) -> f64 {
+        ((a - b) / b).abs()
+    }
+
+    /// The paper's damping indices (Table 3) and a spread of others within |n| ≤ 4.
+    const INDICES: [f64; 13] = [
+        -0.9408, -0.5893, -0.2204, -0.1102, -0.3481, -0.2973, -0.06912, -4.0, -2.5, 0.3, 1.0, 2.7,
+        4.0,
+    ];
+
+    #[test]
+    fn pow_matches_powf_within_1e_15() {
+        // Reference: glibc powf (< 1 ulp). Budget: table entry ≤ 1 ulp, series rounding ≤ 1 ulp,
+        // final product 0.5 ulp, truncation < 1.3e-17: below 3e-16 + the reference's own 1.1e-16.
+        let mut worst: f64 = 0.0;
+        for &n in &INDICES {
+            let t = PowTable::new(n);
+            for i in 0..=100_000 {
+                // Log-uniform over the table [2^-8, 16) and a little beyond on each side.
+                let s = 2f64.powf(-9.0 + 14.0 * i as f64 / 100_000.0);
+                worst = worst.max(rel(t.pow(s), s.powf(n)));
+            }
+            for i in 1..=100_000 {
+                // Uniform over 1 + Z ∈ (0, 3], the physically relevant range.
+                let s = 3.0 * i as f64 / 100_000.0;
+                worst = worst.max(rel(t.pow(s), s.powf(n)));
+            }
+        }
+        assert!(worst < 1e-15, "worst relative error {worst:e}");
+    }
+
+    #[test]
+    fn cell_edges_and_nodes() {
+        // Both ends of a cell, where |r| is largest, and the nodes themselves.
+        let t = PowTable::new(-0.2204);
+        for i in [0u64, 1, 255, 256, 1000, CELLS - 1] {
+            let lo = f64::from_bits((BASE + i) << SHIFT);
+            let hi_bits = ((BASE + i + 1) << SHIFT) - 1;
+            for s in [lo, f64::from_bits(hi_bits), node_of((BASE + i) << SHIFT)] {
+                assert!(rel(t.pow(s), s.powf(-0.2204)) < 1e-15, "s = {s:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn zero_index_is_exactly_one_and_large_index_falls_back() {
+        let t = PowTable::new(0.0);
+        for s in [1e-300, 0.3, 1.0, 2.5, 1e300] {
+            assert_eq!(t.pow(s).to_bits(), 1.0f64.to_bits());
+        }
+        let t = PowTable::new(7.5);
+        for s in [1e-3, 0.7, 1.3, 40.0] {
+            assert_eq!(t.pow(s).to_bits(), s.powf(7.5).to_bits());
+        }
+        // Outside the table: powf itself.
+        let t = PowTable::new(-0.5);
+        for s in [1e-6, 1e-3, 16.0, 1e9] {
+            assert_eq!(t.pow(s).to_bits(), s.powf(-0.5).to_bits());
+        }
+    }
+}

@@ -1,0 +1,441 @@
+//! Time integration over whole forcing periods: fixed-step RK4 and adaptive Dormand–Prince 8(5,3).
+//!
+//! Both integrators advance `Z' = V, V' = F cos(Ωτ) − g(Z, V)` over a whole number of forcing periods
+//! `T = 2π/Ω`, starting at forcing phase 0, and sample `Z` on the uniform grid `τ_k = k T/N`
+//! (`N = steps_per_period`). RK4 takes exactly `N` steps per period (its samples are its step points,
+//! its forcing values come from a per-point table of `cos(π m/N)`, so no `cos` is evaluated in the hot
+//! loop and the forcing is exactly periodic). The adaptive method (ode_solvers' `Dop853`, Hairer's
+//! DOP853 with its 7th-order dense output) chooses its own steps and is sampled on the same grid by
+//! dense output.
+
+use std::cell::Cell;
+
+use ode_solvers::{Dop853, OutputType, System, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::harmonics::{Basis, HarmonicSums};
+use crate::model::{Oscillator, Regime};
+
+/// A state `(Z, Z')` of the oscillator.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct State {
+    /// Displacement `Z` (dimensionless).
+    pub z: f64,
+    /// Velocity `Z' = dZ/dτ` (dimensionless).
+    pub v: f64,
+}
+
+impl State {
+    /// The static equilibrium at rest, `Z = 0, Z' = 0`.
+    pub const REST: State = State { z: 0.0, v: 0.0 };
+}
+
+/// Which time integrator to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Integrator {
+    /// Classical fixed-step fourth-order Runge–Kutta (the paper's method), `steps_per_period` steps
+    /// per forcing period.
+    Rk4,
+    /// Adaptive embedded Dormand–Prince 8(5,3) (ode_solvers' `Dop853`) with tolerances
+    /// `adaptive_rtol`/`adaptive_atol`, sampled by dense output.
+    Adaptive,
+}
+
+/// Why an integration run stopped before the requested number of periods.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Stop {
+    /// The model left its domain of definition ([`Regime::Undefined`]: for the Taylor model,
+    /// `1 + Z ≤ 0`).
+    ContactLoss {
+        /// Time `τ` (from the start of the run) of the step where it happened.
+        tau: f64,
+        /// `Z` at the offending stage.
+        z: f64,
+    },
+    /// The state became non-finite or `|Z|` exceeded the divergence bound.
+    Diverged {
+        /// Time `τ` (from the start of the run) of the period end where it was detected.
+        tau: f64,
+    },
+    /// The adaptive integrator failed (step-size underflow, step cap or stiffness detection).
+    IntegratorFailed {
+        /// Time `τ` (from the start of the run) reported by the integrator.
+        tau: f64,
+        /// Which failure.
+        reason: FailureReason,
+    },
+}
+
+/// Why the adaptive integrator failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FailureReason {
+    /// More than the step cap (100 000 steps per forcing period).
+    StepCap,
+    /// The step size fell below the rounding level of the time.
+    StepSizeUnderflow,
+    /// The stiffness detector of DOP853 fired.
+    Stiffness,
+    /// The dense output did not cover the whole sampling grid.
+    DenseOutputShort,
+}
+
+/// Integration parameters shared by the block integrators (validated by the callers).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct EngineConfig {
+    pub integrator: Integrator,
+    pub steps_per_period: usize,
+    pub rtol: f64,
+    pub atol: f64,
+    pub divergence_bound: f64,
+}
+
+/// What one run of whole periods produced.
+#[derive(Debug, Clone)]
+pub(crate) struct Block {
+    pub end: State,
+    pub sums: HarmonicSums,
+    pub z_min: f64,
+    pub z_max: f64,
+    pub separated: bool,
+    pub steps: u64,
+    pub rejected_steps: u64,
+    pub stop: Option<Stop>,
+}
+
+/// An integrator prepared for one forcing frequency.
+pub(crate) struct Engine<'a, M> {
+    model: &'a M,
+    force: f64,
+    omega: f64,
+    period: f64,
+    cfg: EngineConfig,
+    basis: Basis,
+    /// `F cos(π m/N)` for `m = 0..=2N` (stage times of RK4: step starts, midpoints, ends).
+    forcing: Vec<f64>,
+}
+
+/// One classical RK4 step of `Z' = V, V' = f − g(Z, V)` with the forcing values at the step start,
+/// midpoint and end. Returns `Err(z)` with the offending stage displacement when a stage is
+/// [`Regime::Undefined`]; sets `separated` when a stage is [`Regime::Separated`].
+#[inline(always)]
+pub(crate) fn rk4_step<M: Oscillator>(
+    model: &M,
+    z: f64,
+    v: f64,
+    h: f64,
+    forcing: [f64; 3],
+    separated: &mut bool,
+) -> Result<(f64, f64), f64> {
+    #[inline(always)]
+    fn check<M: Oscillator>(model: &M, z: f64, v: f64, separated: &mut bool) -> Result<(), f64> {
+        match model.regime(z, v) {
+            Regime::Contact => Ok(()),
+            Regime::Separated => {
+                *separated = true;
+                Ok(())
+            }
+            Regime::Undefined => Err(z),
+        }
+    }
+    // The velocity stages use the negated acceleration `b = g − f` and subtract, the displacement
+    // stages add: written this way the two updates are not isomorphic, so LLVM's SLP vectoriser
+    // does not pack (z_k, v_k) into one vector operation. Packed, `z_k` would wait for `v_k`'s
+    // inputs, delaying the next `(1+Z)^n` and serialising the stages (measured: 8.9 instead of
+    // 16 million steps per second on the Taylor model). Rounding is that of the textbook formula.
+    let hh = 0.5 * h;
+    check(model, z, v, separated)?;
+    let z2 = z + hh * v;
+    let b1 = model.g(z, v) - forcing[0];
+    let v2 = v - hh * b1;
+    check(model, z2, v2, separated)?;
+    let z3 = z + hh * v2;
+    let b2 = model.g(z2, v2) - forcing[1];
+    let v3 = v - hh * b2;
+    check(model, z3, v3, separated)?;
+    let z4 = z + h * v3;
+    let b3 = model.g(z3, v3) - forcing[1];
+    let v4 = v - h * b3;
+    check(model, z4, v4, separated)?;
+    let b4 = model.g(z4, v4) - forcing[2];
+    let h6 = h / 6.0;
+    Ok((
+        z + h6 * (v + 2.0 * (v2 + v3) + v4),
+        v - h6 * (b1 + 2.0 * (b2 + b3) + b4),
+    ))
+}
+
+impl<'a, M: Oscillator> Engine<'a, M> {
+    pub(crate) fn new(model: &'a M, force: f64, omega: f64, cfg: EngineConfig) -> Self {
+        let n = cfg.steps_per_period;
+        let forcing = match cfg.integrator {
+            Integrator::Rk4 => (0..=2 * n)
+                .map(|m| {
+                    if m == 2 * n {
+                        force
+                    } else {
+                        force * (std::f64::consts::PI * m as f64 / n as f64).cos()
+                    }
+                })
+                .collect(),
+            Integrator::Adaptive => Vec::new(),
+        };
+        Self {
+            model,
+            force,
+            omega,
+            period: std::f64::consts::TAU / omega,
+            cfg,
+            basis: Basis::new(n),
+            forcing,
+        }
+    }
+
+    /// The forcing period `T = 2π/Ω`.
+    pub(crate) fn period(&self) -> f64 {
+        self.period
+    }
+
+    /// Integrates `periods` whole forcing periods from `start` (at forcing phase 0), accumulating the
+    /// harmonic sums of the samples and, if `record` is given, pushing every sample of `Z` to it.
+    pub(crate) fn run(&self, start: State, periods: usize, record: Option<&mut Vec<f64>>) -> Block {
+        match self.cfg.integrator {
+            Integrator::Rk4 => self.run_rk4(start, periods, record),
+            Integrator::Adaptive => self.run_adaptive(start, periods, record),
+        }
+    }
+
+    #[inline(never)]
+    fn run_rk4(&self, start: State, periods: usize, mut record: Option<&mut Vec<f64>>) -> Block {
+        let n = self.cfg.steps_per_period;
+        let h = self.period / n as f64;
+        let mut sums = HarmonicSums::default();
+        let (mut z, mut v) = (start.z, start.v);
+        let (mut z_min, mut z_max) = (f64::INFINITY, f64::NEG_INFINITY);
+        let mut separated = false;
+        let mut steps = 0u64;
+        let forcing = &self.forcing[..];
+        let basis = self.basis.rows();
+        for p in 0..periods {
+            for (j, row) in basis.iter().enumerate() {
+                sums.add(z, row);
+                z_min = z_min.min(z);
+                z_max = z_max.max(z);
+                if let Some(rec) = record.as_deref_mut() {
+                    rec.push(z);
+                }
+                let f = [forcing[2 * j], forcing[2 * j + 1], forcing[2 * j + 2]];
+                match rk4_step(self.model, z, v, h, f, &mut separated) {
+                    Ok((zn, vn)) => {
+                        z = zn;
+                        v = vn;
+                    }
+                    Err(z_bad) => {
+                        let tau = (p * n + j) as f64 * h;
+                        return Block {
+                            end: State { z, v },
+                            sums,
+                            z_min,
+                            z_max,
+                            separated,
+                            steps,
+                            rejected_steps: 0,
+                            stop: Some(if z_bad.is_nan() {
+                                Stop::Diverged { tau }
+                            } else {
+                                Stop::ContactLoss { tau, z: z_bad }
+                            }),
+                        };
+                    }
+                }
+                steps += 1;
+            }
+            if !(z.is_finite() && v.is_finite() && z.abs() <= self.cfg.divergence_bound) {
+                return Block {
+                    end: State { z, v },
+                    sums,
+                    z_min,
+                    z_max,
+                    separated,
+                    steps,
+                    rejected_steps: 0,
+                    stop: Some(Stop::Diverged {
+                        tau: ((p + 1) * n) as f64 * h,
+                    }),
+                };
+            }
+        }
+        Block {
+            end: State { z, v },
+            sums,
+            z_min,
+            z_max,
+            separated,
+            steps,
+            rejected_steps: 0,
+            stop: None,
+        }
+    }
+
+    fn run_adaptive(
+        &self,
+        start: State,
+        periods: usize,
+        mut record: Option<&mut Vec<f64>>,
+    ) -> Block {
+        let n = self.cfg.steps_per_period;
+        let total = periods * n;
+        let flags = Flags::default();
+        let system = Forced {
+            model: self.model,
+            force: self.force,
+            omega: self.omega,
+            flags: &flags,
+        };
+        let t_end = periods as f64 * self.period;
+        let dx = self.period / n as f64;
+        // Two defects of ode_solvers 0.6.2's Dop853 are worked around here:
+        // * its nodes c_12 and c_13 are 0 instead of 1 (srenevey/ode-solvers PR #42), which corrupts
+        //   non-autonomous systems; so the system is made autonomous with τ as a third state
+        //   (τ' = 1, integrated exactly by any consistent Runge–Kutta method) and the stage time the
+        //   solver passes is ignored;
+        // * its dense output extrapolates a point within 1e-9 of `x_end` from whichever step is current,
+        //   so the run ends half a sample past the last grid point, keeping every grid point interior.
+        // Otherwise Dop853's own defaults (safety 0.9, β = 0, step-ratio bounds 0.333 and 6, automatic
+        // initial step), except: its stiffness detector is off (this problem is not stiff, and the
+        // detector fires on the tiny first steps from rest, where the absolute tolerance dominates) and
+        // the step cap is `STEP_CAP_PER_PERIOD` per period.
+        let x_end = t_end + 0.5 * dx;
+        let n_max = u32::try_from(periods.saturating_mul(STEP_CAP_PER_PERIOD)).unwrap_or(u32::MAX);
+        let mut solver = Dop853::from_param(
+            system,
+            0.0,
+            x_end,
+            dx,
+            Vector3::new(start.z, start.v, 0.0),
+            self.cfg.rtol,
+            self.cfg.atol,
+            0.9,
+            0.0,
+            0.333,
+            6.0,
+            x_end,
+            0.0,
+            n_max,
+            u32::MAX,
+            OutputType::Dense,
+        );
+        let result = solver.integrate();
+        let mut sums = HarmonicSums::default();
+        let (mut z_min, mut z_max) = (f64::INFINITY, f64::NEG_INFINITY);
+        let ys = solver.y_out();
+        let basis = self.basis.rows();
+        for (k, y) in ys.iter().take(total).enumerate() {
+            sums.add(y[0], &basis[k % n]);
+            z_min = z_min.min(y[0]);
+            z_max = z_max.max(y[0]);
+            if let Some(rec) = record.as_deref_mut() {
+                rec.push(y[0]);
+            }
+        }
+        let (steps, rejected_steps, failure) = match result {
+            Ok(stats) => (
+                u64::from(stats.accepted_steps),
+                u64::from(stats.rejected_steps),
+                None,
+            ),
+            Err(e) => {
+                let (tau, reason) = match e {
+                    ode_solvers::dop_shared::IntegrationError::MaxNumStepReached { x, .. } => {
+                        (x, FailureReason::StepCap)
+                    }
+                    ode_solvers::dop_shared::IntegrationError::StepSizeUnderflow { x } => {
+                        (x, FailureReason::StepSizeUnderflow)
+                    }
+                    ode_solvers::dop_shared::IntegrationError::StiffnessDetected { x } => {
+                        (x, FailureReason::Stiffness)
+                    }
+                };
+                (0, 0, Some(Stop::IntegratorFailed { tau, reason }))
+            }
+        };
+        // The grid point at the end of the last period (index `total`; see the dense-output note).
+        let last = ys
+            .get(total)
+            .or(ys.last())
+            .map_or(start, |y| State { z: y[0], v: y[1] });
+        let stop = if let Some(f) = failure {
+            Some(f)
+        } else if let Some((tau, z)) = flags.undefined.get() {
+            Some(Stop::ContactLoss { tau, z })
+        } else if !(last.z.is_finite()
+            && last.v.is_finite()
+            && last.z.abs() <= self.cfg.divergence_bound)
+        {
+            Some(Stop::Diverged { tau: t_end })
+        } else if ys.len() < total + 1 {
+            // The dense output must cover the whole grid plus the end point; anything less is an
+            // integrator failure, not a result.
+            Some(Stop::IntegratorFailed {
+                tau: ys.len() as f64 * dx,
+                reason: FailureReason::DenseOutputShort,
+            })
+        } else {
+            None
+        };
+        Block {
+            end: last,
+            sums,
+            z_min,
+            z_max,
+            separated: flags.separated.get(),
+            steps,
+            rejected_steps,
+            stop,
+        }
+    }
+}
+
+/// Step cap of the adaptive integrator, per forcing period.
+const STEP_CAP_PER_PERIOD: usize = 100_000;
+
+/// Events seen by the adaptive right-hand side (which only gets `&self`).
+#[derive(Default)]
+struct Flags {
+    undefined: Cell<Option<(f64, f64)>>,
+    separated: Cell<bool>,
+}
+
+struct Forced<'a, 'f, M> {
+    model: &'a M,
+    force: f64,
+    omega: f64,
+    flags: &'f Flags,
+}
+
+impl<M: Oscillator> System<f64, Vector3<f64>> for Forced<'_, '_, M> {
+    fn system(&self, _t: f64, y: &Vector3<f64>, dy: &mut Vector3<f64>) {
+        let (z, v, t) = (y[0], y[1], y[2]);
+        dy[0] = v;
+        dy[2] = 1.0;
+        match self.model.regime(z, v) {
+            Regime::Contact => {}
+            Regime::Separated => self.flags.separated.set(true),
+            Regime::Undefined => {
+                if self.flags.undefined.get().is_none() {
+                    self.flags.undefined.set(Some((t, z)));
+                }
+                // Finite placeholder: the run is stopped at the next accepted step (`solout`).
+                dy[1] = 0.0;
+                return;
+            }
+        }
+        dy[1] = self.force * (self.omega * t).cos() - self.model.g(z, v);
+    }
+
+    fn solout(&mut self, _t: f64, y: &Vector3<f64>, _dy: &Vector3<f64>) -> bool {
+        self.flags.undefined.get().is_some() || !(y[0].is_finite() && y[1].is_finite())
+    }
+}
