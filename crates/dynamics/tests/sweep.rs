@@ -1,0 +1,358 @@
+//! Frequency sweeps: the linear limit, the paper's softening and jumps, contact loss, determinism and
+//! RK4 against the adaptive integrator.
+
+mod common;
+
+use common::{Duffing, PAPER_CASES, PaperCase, SIGMA04};
+use wheelrail_dynamics::{
+    Direction, FullModel, Integrator, JumpKind, ModelKind, PointStatus, PowerLawModel,
+    PowerLawParams, State, SteadyStateSettings, SweepPoint, SweepResult, SweepSettings,
+    TaylorModel, steady_state, sweep,
+};
+
+fn grid(points: u32) -> SweepSettings {
+    SweepSettings {
+        points,
+        ..SweepSettings::default()
+    }
+}
+
+fn s1(p: &SweepPoint) -> f64 {
+    p.s1.expect("defined")
+}
+
+#[test]
+fn linear_sweep_is_the_closed_form() {
+    // α = 1 with n = 0 (and, separately, ζ2 = 0): Z'' + 2ζZ' + Z = F cos(Ωτ), so on both sweeps
+    // S1 = F/√((1−Ω²)² + (2ζΩ)²), S0 = S2 = 0. Error budget: RK4 at 128 steps per period,
+    // O((2π/128)⁴/120) ≈ 5e-8 times the amplification 1/(2ζ) = 10; the settle residual: a transient
+    // decaying by r = e^(−2πζ·10/Ω) ≤ 0.073 per 10-period block leaves at most r/(1 − r) ≈ 0.08 of the
+    // last block-to-block change (≤ 1e-6 of the scale). Allow 1e-5 relative.
+    let (zeta, force) = (0.05, 0.01);
+    let models = [
+        TaylorModel::new(PowerLawParams::new(1.0, 0.0, 0.02, 0.03, 1.0).unwrap()),
+        TaylorModel::new(PowerLawParams::new(1.0, -0.7, 0.05, 0.0, 1.0).unwrap()),
+    ];
+    for model in &models {
+        // 61 points (step 0.01): fine enough that neighbouring points of this single-valued curve differ
+        // by less than the jump rule's quarter of the peak (at step 0.05 the flank 0.95 → 1.0 would not).
+        let r = sweep(model, force, &grid(61)).unwrap();
+        for p in r.up.iter().chain(&r.down) {
+            let w = p.omega;
+            let exact = force / ((1.0 - w * w).powi(2) + (2.0 * zeta * w).powi(2)).sqrt();
+            assert!(p.settled && !p.contact_loss && p.status == PointStatus::Settled);
+            assert!(
+                ((s1(p) - exact) / exact).abs() < 1e-5,
+                "Ω = {w}: {} vs {exact}",
+                s1(p)
+            );
+            assert!(p.s0.unwrap().abs() < 1e-5 * exact && p.s2.unwrap() < 1e-5 * exact);
+        }
+        assert!(r.jump_up_omega.is_none() && r.jump_down_omega.is_none() && r.jumps.is_empty());
+    }
+    // The full model with α = 1 is the same linear oscillator.
+    let full = FullModel::new(PowerLawParams::new(1.0, 0.0, 0.02, 0.03, 0.7).unwrap());
+    let r = sweep(&full, force, &grid(7)).unwrap();
+    for p in &r.up {
+        let w = p.omega;
+        let exact = force / ((1.0 - w * w).powi(2) + (2.0 * zeta * w).powi(2)).sqrt();
+        assert!(((s1(p) - exact) / exact).abs() < 1e-5);
+    }
+}
+
+fn check_sweep_structure(r: &SweepResult, settings: &SweepSettings) {
+    let g = settings.grid();
+    assert_eq!(r.up.len(), g.len());
+    assert_eq!(r.down.len(), g.len());
+    for (i, p) in r.up.iter().enumerate() {
+        assert_eq!(p.omega.to_bits(), g[i].to_bits());
+    }
+    for (i, p) in r.down.iter().enumerate() {
+        assert_eq!(p.omega.to_bits(), g[g.len() - 1 - i].to_bits());
+    }
+    assert!(r.up[0].started_from_rest && r.down[0].started_from_rest);
+}
+
+#[test]
+fn paper_sigma04_softens_and_jumps() {
+    // The paper (§4.2, Fig. 9): a monostable, softening response with jump-up on the up sweep and
+    // jump-down on the down sweep. Here with the default grid step halved to 0.01 (61 points).
+    let model = TaylorModel::new(SIGMA04.params());
+    let settings = grid(61);
+    let r = sweep(&model, SIGMA04.force, &settings).unwrap();
+    check_sweep_structure(&r, &settings);
+    let up = r.jump_up_omega.expect("jump-up");
+    let down = r.jump_down_omega.expect("jump-down");
+    // Softening: both jumps below the linear resonance Ω = 1, and hysteresis (jump-down below jump-up).
+    assert!(down < up && up < 1.0, "jump-down {down}, jump-up {up}");
+    let peak =
+        r.up.iter()
+            .chain(&r.down)
+            .max_by(|a, b| s1(a).total_cmp(&s1(b)))
+            .unwrap();
+    assert!(peak.omega < 1.0, "peak at Ω = {}", peak.omega);
+    // The jump-down is the first point after the large branch ends on the down sweep, with S1 falling by
+    // more than a quarter of the sweep's maximum; likewise the rise on the up sweep.
+    let jd = r.jumps.iter().find(|j| j.sweep == Direction::Down).unwrap();
+    assert_eq!(jd.kind, JumpKind::Fall);
+    assert!(jd.s1_before - jd.s1_after > 0.25 * s1(peak));
+    // Outside the hysteresis band the two sweeps are on the same, unique branch.
+    for p in &r.up {
+        if p.omega < down - 1e-9 || p.omega > up + 1e-9 {
+            let q = r
+                .down
+                .iter()
+                .find(|q| q.omega.to_bits() == p.omega.to_bits())
+                .unwrap();
+            assert!(
+                (s1(p) - s1(q)).abs() < 1e-4 * s1(p).max(0.01),
+                "Ω = {}",
+                p.omega
+            );
+        }
+    }
+    // Every point settled, in contact, with defined harmonics.
+    for p in r.up.iter().chain(&r.down) {
+        assert!(p.settled && !p.contact_loss && p.s1.is_some(), "{p:?}");
+    }
+}
+
+#[test]
+fn jump_refinement_brackets_the_jump() {
+    let model = TaylorModel::new(SIGMA04.params());
+    let coarse = SweepSettings {
+        points: 13,
+        refine_jumps: true,
+        refine_tolerance: 1e-3,
+        ..SweepSettings::default()
+    };
+    let r = sweep(&model, SIGMA04.force, &coarse).unwrap();
+    for j in r.jumps.iter().filter(|j| j.refined) {
+        let (a, b) = j.refined_bracket.unwrap();
+        assert!((b - a).abs() <= 1e-3 + 1e-12);
+        // The refined bracket lies inside the grid bracket, in sweep order.
+        let (lo, hi) = if j.omega_before < j.omega_after {
+            (j.omega_before, j.omega_after)
+        } else {
+            (j.omega_after, j.omega_before)
+        };
+        assert!(a >= lo - 1e-12 && a <= hi + 1e-12 && b >= lo - 1e-12 && b <= hi + 1e-12);
+        assert!((j.omega - b).abs() < 1e-15);
+        assert!(j.refine_evaluations >= 5);
+    }
+    assert_eq!(r.jumps.iter().filter(|j| j.refined).count(), 2);
+    let up = r.jump_up_omega.unwrap();
+    let down = r.jump_down_omega.unwrap();
+    assert!(down < up);
+}
+
+#[test]
+fn hardening_duffing_jumps_the_other_way() {
+    // A hardening Duffing oscillator leans right: S1 falls abruptly on the up sweep and rises on the down
+    // sweep, so MODEL.md's jump-up (a rise on the up sweep) and jump-down (a fall on the down sweep) are
+    // absent while `jumps` lists both.
+    let d = Duffing {
+        zeta: 0.01,
+        gamma: 1.0,
+    };
+    let settings = SweepSettings {
+        omega_min: 0.8,
+        omega_max: 1.6,
+        points: 17,
+        ..SweepSettings::default()
+    };
+    let r = sweep(&d, 0.05, &settings).unwrap();
+    assert!(r.jump_up_omega.is_none() && r.jump_down_omega.is_none());
+    assert!(
+        r.jumps
+            .iter()
+            .any(|j| j.sweep == Direction::Up && j.kind == JumpKind::Fall)
+    );
+    assert!(
+        r.jumps
+            .iter()
+            .any(|j| j.sweep == Direction::Down && j.kind == JumpKind::Rise)
+    );
+}
+
+#[test]
+fn contact_loss_is_reported_never_nan() {
+    // Strong forcing (F = 0.03, 4.3× the paper's F_n = 1 value) near resonance.
+    let params = SIGMA04.params();
+    let taylor = TaylorModel::new(params);
+    let ss = steady_state(
+        &taylor,
+        0.03,
+        0.9,
+        State::REST,
+        &SteadyStateSettings::default(),
+    )
+    .unwrap();
+    assert_eq!(ss.status, PointStatus::ContactLoss);
+    assert!(ss.contact_loss && !ss.settled);
+    assert!(ss.harmonics.is_none() && ss.final_state.is_none());
+    // The full model keeps going through contact loss and reports it (F = 0.1 at Ω = 0.8 separates).
+    let full = FullModel::new(params);
+    let adaptive = SteadyStateSettings {
+        integrator: Integrator::Adaptive,
+        ..SteadyStateSettings::default()
+    };
+    let ss = steady_state(&full, 0.1, 0.8, State::REST, &adaptive).unwrap();
+    let h = ss.harmonics.expect("defined through contact loss");
+    assert!(ss.contact_loss && ss.z_range.unwrap().0 < -1.0);
+    assert!(h.s0.is_finite() && h.s1.is_finite() && h.s2.is_finite());
+
+    // In a Taylor sweep the point that loses contact has no harmonics; the next restarts from rest.
+    let r = sweep(&taylor, 0.02, &grid(13)).unwrap();
+    let lost: Vec<usize> = (0..r.down.len())
+        .filter(|&i| r.down[i].status == PointStatus::ContactLoss)
+        .collect();
+    assert!(!lost.is_empty(), "expected contact loss on the down sweep");
+    for &i in &lost {
+        let p = &r.down[i];
+        assert!(
+            p.contact_loss
+                && p.s0.is_none()
+                && p.s1.is_none()
+                && p.s2.is_none()
+                && p.phase1.is_none()
+        );
+        if i + 1 < r.down.len() {
+            assert!(r.down[i + 1].started_from_rest);
+        }
+    }
+    for p in r.up.iter().chain(&r.down) {
+        for x in [p.s0, p.s1, p.s2, p.phase1, p.phase2, p.z_min, p.z_max]
+            .into_iter()
+            .flatten()
+        {
+            assert!(x.is_finite());
+        }
+    }
+}
+
+#[test]
+fn results_are_bitwise_independent_of_the_thread_count() {
+    let model = PowerLawModel::new(ModelKind::Taylor, SIGMA04.params());
+    let settings = grid(25);
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| sweep(&model, SIGMA04.force, &settings).unwrap())
+    };
+    let (one, two) = (run(1), run(2));
+    let bits = |r: &SweepResult| -> Vec<u64> {
+        r.up.iter()
+            .chain(&r.down)
+            .flat_map(|p| {
+                [
+                    p.omega,
+                    p.s0.unwrap(),
+                    p.s1.unwrap(),
+                    p.s2.unwrap(),
+                    p.phase1.unwrap(),
+                    p.phase2.unwrap(),
+                ]
+                .map(f64::to_bits)
+                .into_iter()
+                .chain([u64::from(p.periods), p.steps])
+            })
+            .chain(
+                [r.jump_up_omega, r.jump_down_omega]
+                    .into_iter()
+                    .flatten()
+                    .map(f64::to_bits),
+            )
+            .collect()
+    };
+    assert_eq!(bits(&one), bits(&two));
+    assert!(one.jump_up_omega.is_some());
+}
+
+/// RK4 against the adaptive integrator on a sweep, point by point.
+fn compare_integrators(case: &PaperCase, model: ModelKind, points: u32) -> f64 {
+    let m = PowerLawModel::new(model, case.params());
+    let rk4 = grid(points);
+    let adaptive = SweepSettings {
+        steady: SteadyStateSettings {
+            integrator: Integrator::Adaptive,
+            ..SteadyStateSettings::default()
+        },
+        ..rk4
+    };
+    let (r, a) = (
+        sweep(&m, case.force, &rk4).unwrap(),
+        sweep(&m, case.force, &adaptive).unwrap(),
+    );
+    let mut worst: f64 = 0.0;
+    for (p, q) in r.up.iter().zip(&a.up).chain(r.down.iter().zip(&a.down)) {
+        assert_eq!(p.status, q.status, "{}: Ω = {}", case.label, p.omega);
+        if let (Some(x), Some(y)) = (p.s1, q.s1) {
+            let d = (x - y).abs();
+            assert!(
+                d < 1e-4,
+                "{}: Ω = {}: S1 {x} (RK4) vs {y} (adaptive)",
+                case.label,
+                p.omega
+            );
+            worst = worst.max(d);
+        }
+        assert!(q.steps > 0);
+    }
+    assert_eq!(
+        r.jump_up_omega.map(f64::to_bits),
+        a.jump_up_omega.map(f64::to_bits)
+    );
+    assert_eq!(
+        r.jump_down_omega.map(f64::to_bits),
+        a.jump_down_omega.map(f64::to_bits)
+    );
+    let peak = |v: &[SweepPoint]| {
+        v.iter()
+            .filter_map(|p| p.s1.map(|s| (s, p.omega)))
+            .fold((0.0_f64, 0.0_f64), |m, x| if x.0 > m.0 { x } else { m })
+    };
+    let count =
+        |f: &dyn Fn(&SweepPoint) -> bool| r.up.iter().chain(&r.down).filter(|p| f(p)).count();
+    eprintln!(
+        "{}: jump-up {:?}, jump-down {:?}, peak S1 up {:?}, down {:?}, contact loss {}, not settled {}, \
+         periods RK4 {}, adaptive steps {} (rejected {})",
+        case.label,
+        r.jump_up_omega,
+        r.jump_down_omega,
+        peak(&r.up),
+        peak(&r.down),
+        count(&|p| p.contact_loss),
+        count(&|p| !p.settled),
+        r.up.iter()
+            .chain(&r.down)
+            .map(|p| u64::from(p.periods))
+            .sum::<u64>(),
+        a.up.iter().chain(&a.down).map(|p| p.steps).sum::<u64>(),
+        a.up.iter()
+            .chain(&a.down)
+            .map(|p| p.rejected_steps)
+            .sum::<u64>(),
+    );
+    worst
+}
+
+#[test]
+fn rk4_and_adaptive_agree_on_reduced_sweeps() {
+    // 13 points (Ω step 0.05) of the σ = 0.4 µm and σ = 0.2 µm cases; the full 121-point check of all
+    // seven cases is `rk4_and_adaptive_agree_on_all_paper_cases` (ignored: run with --ignored --release).
+    for case in [&SIGMA04, &PAPER_CASES[0]] {
+        compare_integrators(case, ModelKind::Taylor, 13);
+    }
+}
+
+#[test]
+#[ignore = "slow (minutes in the dev profile): run with `cargo test --release -- --ignored`"]
+fn rk4_and_adaptive_agree_on_all_paper_cases() {
+    for case in &PAPER_CASES {
+        let worst = compare_integrators(case, ModelKind::Taylor, 121);
+        eprintln!("{}: max |S1(RK4) − S1(adaptive)| = {worst:.3e}", case.label);
+    }
+}
