@@ -7,11 +7,12 @@
 //! fixed for a model, this version precomputes `s_i^n` on a log-uniform grid of nodes and corrects
 //! with the binomial series:
 //!
-//! `s^n = s_i^n (1 + r)^n`, `r = (s − s_i)/s_i`, `(1 + r)^n = Σ_{k=0}^{6} C(n, k) r^k`.
+//! `s^n = s_i^n (1 + r)^n`, `r = (s − s_i)/s_i`, `(1 + r)^n = Σ_{k=0}^{5} C(n, k) r^k`.
 //!
-//! The nodes are the midpoints of the cells that share `s`'s sign, exponent and top 8 mantissa bits,
-//! so the cell index is `bits(s) >> 44` and `|r| ≤ 2^-9`; for `|n| ≤ 4` the truncation error
-//! `|C(n,7)| r^7` is below 1.3e-17. The table covers `s ∈ [2^-8, 2^4)` (12 octaves, 3072 cells);
+//! The nodes are the midpoints of the cells that share `s`'s sign, exponent and top 9 mantissa bits,
+//! so the cell index is `bits(s) >> 43` and `|r| ≤ 2^-10`; for `|n| ≤ 4` the truncation error
+//! `|C(n,6)| r^6 ≤ 84 · 2^-60` is below 7.3e-17. The table covers `s ∈ [2^-8, 2^4)` (12 octaves,
+//! 6144 cells of 16 bytes; the physically relevant `1 + Z ∈ [0.3, 1.7]` touches about 20 KB of it);
 //! outside it, or for `|n| > 4`, `powf` is used. The table entries are `powf(s_i, n)` and `1/s_i`,
 //! computed once per model, deterministically. The tests bound the error against `powf` by 1e-15
 //! relative.
@@ -19,7 +20,7 @@
 use std::sync::Arc;
 
 /// Mantissa bits kept in the cell index.
-const CELL_BITS: u32 = 8;
+const CELL_BITS: u32 = 9;
 /// Shift that leaves sign, exponent and `CELL_BITS` mantissa bits.
 const SHIFT: u32 = 52 - CELL_BITS;
 /// Smallest tabulated `s` (a power of two).
@@ -35,8 +36,8 @@ const N_MAX: f64 = 4.0;
 #[derive(Clone)]
 pub(crate) struct PowTable {
     n: f64,
-    /// `C(n, k)` for `k = 1..=6`.
-    binomial: [f64; 6],
+    /// `C(n, k)` for `k = 1..=5`.
+    binomial: [f64; 5],
     /// `[s_i^n, 1/s_i]` per cell; empty when `|n| > N_MAX` or `n = 0` (no table needed).
     cells: Arc<[[f64; 2]]>,
 }
@@ -62,7 +63,7 @@ fn node_of(bits: u64) -> f64 {
 impl PowTable {
     /// The table for exponent `n` (finite).
     pub(crate) fn new(n: f64) -> Self {
-        let mut binomial = [0.0; 6];
+        let mut binomial = [0.0; 5];
         let mut c = 1.0;
         for (k, b) in binomial.iter_mut().enumerate() {
             // C(n, k+1) = C(n, k) (n − k)/(k + 1)
@@ -89,12 +90,11 @@ impl PowTable {
         let i = (bits >> SHIFT).wrapping_sub(BASE) as usize;
         if let Some(&[p, inv]) = self.cells.get(i) {
             let r = (s - node_of(bits)) * inv;
-            let [c1, c2, c3, c4, c5, c6] = self.binomial;
-            // 1 + c1 r + … + c6 r^6, Estrin's scheme (short dependency chain).
+            let [c1, c2, c3, c4, c5] = self.binomial;
+            // p (1 + c1 r + … + c5 r^5), Estrin's scheme (short dependency chain).
             let r2 = r * r;
-            let r4 = r2 * r2;
             let low = c1 * r + r2 * (c2 + c3 * r);
-            let high = r4 * ((c4 + c5 * r) + c6 * r2);
+            let high = (r2 * r2) * (c4 + c5 * r);
             p + p * (low + high)
         } else if self.n == 0.0 {
             1.0
@@ -121,7 +121,7 @@ mod tests {
     #[test]
     fn pow_matches_powf_within_1e_15() {
         // Reference: glibc powf (< 1 ulp). Budget: table entry ≤ 1 ulp, series rounding ≤ 1 ulp,
-        // final product 0.5 ulp, truncation < 1.3e-17: below 3e-16 + the reference's own 1.1e-16.
+        // final product 0.5 ulp, truncation < 7.3e-17: below 4e-16 + the reference's own 1.1e-16.
         let mut worst: f64 = 0.0;
         for &n in &INDICES {
             let t = PowTable::new(n);

@@ -140,30 +140,34 @@ pub(crate) fn rk4_step<M: Oscillator>(
             Regime::Undefined => Err(z),
         }
     }
-    // The velocity stages use the negated acceleration `b = g − f` and subtract, the displacement
-    // stages add: written this way the two updates are not isomorphic, so LLVM's SLP vectoriser
-    // does not pack (z_k, v_k) into one vector operation. Packed, `z_k` would wait for `v_k`'s
-    // inputs, delaying the next `(1+Z)^n` and serialising the stages (measured: 8.9 instead of
-    // 16 million steps per second on the Taylor model). Rounding is that of the textbook formula.
+    // Classical RK4 for `Z' = V, V' = −b(Z, V, τ)` with `b = g − f`, the displacement stages written
+    // in the equivalent Runge–Kutta–Nyström form (`Z + (h/2)V_2 = Z + (h/2)V − (h²/4) b_1`, and so on;
+    // the new `Z` does not need the fourth stage). Algebraically the textbook scheme; the point is the
+    // dependency chain: each displacement stage waits for one multiply-subtract after the previous
+    // force instead of two, so the next `(1+Z)^n` starts sooner (measured: 15.5 → 16.4 million steps
+    // per second on the Taylor model). Subtracting `b` (rather than adding `f − g`) keeps LLVM's SLP vectoriser
+    // from packing independent `Z` and `V` updates into one vector operation, which would make the
+    // early `Z` stages wait for the late `V` ones.
     let hh = 0.5 * h;
+    let (c3, c4, c6) = (0.25 * h * h, 0.5 * h * h, h * h / 6.0);
     check(model, z, v, separated)?;
     let z2 = z + hh * v;
+    let z_full = z + h * v;
     let b1 = model.g(z, v) - forcing[0];
     let v2 = v - hh * b1;
+    let z3 = z2 - c3 * b1;
     check(model, z2, v2, separated)?;
-    let z3 = z + hh * v2;
     let b2 = model.g(z2, v2) - forcing[1];
     let v3 = v - hh * b2;
+    let z4 = z_full - c4 * b2;
     check(model, z3, v3, separated)?;
-    let z4 = z + h * v3;
     let b3 = model.g(z3, v3) - forcing[1];
     let v4 = v - h * b3;
     check(model, z4, v4, separated)?;
     let b4 = model.g(z4, v4) - forcing[2];
-    let h6 = h / 6.0;
     Ok((
-        z + h6 * (v + 2.0 * (v2 + v3) + v4),
-        v - h6 * (b1 + 2.0 * (b2 + b3) + b4),
+        z_full - c6 * ((b1 + b2) + b3),
+        v - (h / 6.0) * ((b1 + b4) + 2.0 * (b2 + b3)),
     ))
 }
 
