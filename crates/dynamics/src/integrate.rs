@@ -99,6 +99,9 @@ pub(crate) struct Block {
     pub sums: HarmonicSums,
     pub z_min: f64,
     pub z_max: f64,
+    /// `max(|ΔZ|, |ΔZ'|/Ω)` between the last two period ends (the Poincaré map's last step);
+    /// infinite for a run that stopped.
+    pub poincare_change: f64,
     pub separated: bool,
     pub steps: u64,
     pub rejected_steps: u64,
@@ -211,6 +214,12 @@ impl<'a, M: Oscillator> Engine<'a, M> {
         }
     }
 
+    /// `max(|ΔZ|, |ΔZ'|/Ω)` between two period ends.
+    fn poincare_change(&self, a: State, b: State) -> f64 {
+        let d = (b.z - a.z).abs().max((b.v - a.v).abs() / self.omega);
+        if d.is_nan() { f64::INFINITY } else { d }
+    }
+
     #[inline(never)]
     fn run_rk4(&self, start: State, periods: usize, mut record: Option<&mut Vec<f64>>) -> Block {
         let n = self.cfg.steps_per_period;
@@ -222,7 +231,9 @@ impl<'a, M: Oscillator> Engine<'a, M> {
         let mut steps = 0u64;
         let forcing = &self.forcing[..];
         let basis = self.basis.rows();
+        let mut period_start = start;
         for p in 0..periods {
+            period_start = State { z, v };
             for (j, row) in basis.iter().enumerate() {
                 sums.add(z, row);
                 z_min = z_min.min(z);
@@ -243,6 +254,7 @@ impl<'a, M: Oscillator> Engine<'a, M> {
                             sums,
                             z_min,
                             z_max,
+                            poincare_change: f64::INFINITY,
                             separated,
                             steps,
                             rejected_steps: 0,
@@ -262,6 +274,7 @@ impl<'a, M: Oscillator> Engine<'a, M> {
                     sums,
                     z_min,
                     z_max,
+                    poincare_change: f64::INFINITY,
                     separated,
                     steps,
                     rejected_steps: 0,
@@ -271,11 +284,13 @@ impl<'a, M: Oscillator> Engine<'a, M> {
                 };
             }
         }
+        let end = State { z, v };
         Block {
-            end: State { z, v },
+            end,
             sums,
             z_min,
             z_max,
+            poincare_change: self.poincare_change(period_start, end),
             separated,
             steps,
             rejected_steps: 0,
@@ -389,11 +404,16 @@ impl<'a, M: Oscillator> Engine<'a, M> {
         } else {
             None
         };
+        let poincare_change = match (stop, total.checked_sub(n).and_then(|i| ys.get(i))) {
+            (None, Some(y)) => self.poincare_change(State { z: y[0], v: y[1] }, last),
+            _ => f64::INFINITY,
+        };
         Block {
             end: last,
             sums,
             z_min,
             z_max,
+            poincare_change,
             separated: flags.separated.get(),
             steps,
             rejected_steps,

@@ -12,8 +12,16 @@ use crate::model::Oscillator;
 ///
 /// The settle rule: integrate `block_periods` periods at a time, fit the harmonics of each block,
 /// and stop as soon as `S0`, `S1` and `S2` each change by at most
-/// `settle_atol + settle_rtol·(|S0| + S1 + S2)` from one block to the next; give up (reporting
-/// `settled = false` and the last block's harmonics) after `max_periods` periods.
+/// `tol = settle_atol + settle_rtol·(|S0| + S1 + S2)` from one block to the next **and** the state at
+/// the last two period ends differs by at most `tol` (`max(|ΔZ|, |ΔZ'|/Ω)`, one step of the Poincaré
+/// map); give up (reporting `settled = false` and the last block's harmonics) after `max_periods`
+/// periods.
+///
+/// The second condition is needed: a decaying free oscillation whose beat with the forcing lasts about
+/// one block contributes almost the same to every block's harmonics, so the block-to-block change alone
+/// can be tiny while the transient is not (measured on the paper's cases: S1 off by up to 5.5e-4
+/// relative with the first condition only, below 6e-6 with both; see the ignored test
+/// `default_settle_is_close_to_a_strict_settle`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SteadyStateSettings {
     /// Time integrator.
@@ -152,6 +160,9 @@ pub struct SteadyState {
     pub z_range: Option<(f64, f64)>,
     /// The largest block-to-block change of `S0, S1, S2` at the end (`None` after a single block).
     pub last_change: Option<f64>,
+    /// `max(|ΔZ|, |ΔZ'|/Ω)` between the last two period ends (the last step of the Poincaré map);
+    /// `None` when the run stopped.
+    pub last_poincare_change: Option<f64>,
     /// The state at the end (a whole number of periods: forcing phase 0), the start of the next point
     /// of a sweep; `None` when the run stopped.
     pub final_state: Option<State>,
@@ -230,6 +241,7 @@ pub(crate) fn steady_state_unchecked<M: Oscillator>(
                 rejected_steps: rejected,
                 z_range: None,
                 last_change: None,
+                last_poincare_change: None,
                 final_state: None,
                 stop: Some(stop),
             };
@@ -238,8 +250,8 @@ pub(crate) fn steady_state_unchecked<M: Oscillator>(
         state = b.end;
         let h = b.sums.harmonics();
         let change = previous.map(|p| p.max_amplitude_change(&h));
-        let settled =
-            change.is_some_and(|c| c <= settings.settle_atol + settings.settle_rtol * h.scale());
+        let tolerance = settings.settle_atol + settings.settle_rtol * h.scale();
+        let settled = change.is_some_and(|c| c <= tolerance) && b.poincare_change <= tolerance;
         if settled || periods + settings.block_periods > settings.max_periods {
             return SteadyState {
                 omega,
@@ -256,6 +268,7 @@ pub(crate) fn steady_state_unchecked<M: Oscillator>(
                 rejected_steps: rejected,
                 z_range: Some((b.z_min, b.z_max)),
                 last_change: change,
+                last_poincare_change: Some(b.poincare_change),
                 final_state: Some(state),
                 stop: None,
             };

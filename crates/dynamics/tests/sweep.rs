@@ -356,3 +356,50 @@ fn rk4_and_adaptive_agree_on_all_paper_cases() {
         eprintln!("{}: max |S1(RK4) − S1(adaptive)| = {worst:.3e}", case.label);
     }
 }
+
+#[test]
+#[ignore = "slow (seconds in release): run with `cargo test --release -- --ignored`"]
+fn default_settle_is_close_to_a_strict_settle() {
+    // The settle error of the defaults: every paper case swept with the default settle tolerance and with
+    // a 10 000 times stricter one (cap 20 000 periods); |ΔS1| < 1e-5 at every point, same jumps.
+    let d = SweepSettings::default();
+    let strict = SweepSettings {
+        steady: SteadyStateSettings {
+            settle_rtol: 1e-10,
+            settle_atol: 1e-14,
+            max_periods: 20_000,
+            ..d.steady
+        },
+        ..d
+    };
+    for case in &PAPER_CASES {
+        let m = TaylorModel::new(case.params());
+        let (a, b) = (
+            sweep(&m, case.force, &d).unwrap(),
+            sweep(&m, case.force, &strict).unwrap(),
+        );
+        let mut worst: f64 = 0.0;
+        for (p, q) in a.up.iter().zip(&b.up).chain(a.down.iter().zip(&b.down)) {
+            assert_eq!(
+                p.status == PointStatus::ContactLoss,
+                q.status == PointStatus::ContactLoss
+            );
+            if let (Some(x), Some(y)) = (p.s1, q.s1) {
+                worst = worst.max((x - y).abs());
+            }
+        }
+        assert!(worst < 1e-5, "{}: {worst:e}", case.label);
+        assert_eq!(
+            a.jump_up_omega.map(f64::to_bits),
+            b.jump_up_omega.map(f64::to_bits)
+        );
+        assert_eq!(
+            a.jump_down_omega.map(f64::to_bits),
+            b.jump_down_omega.map(f64::to_bits)
+        );
+        eprintln!(
+            "{}: max |S1(default) − S1(strict)| = {worst:.2e}",
+            case.label
+        );
+    }
+}
