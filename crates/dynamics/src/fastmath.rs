@@ -11,9 +11,10 @@
 //!
 //! The nodes are the midpoints of the cells that share `s`'s sign, exponent and top 9 mantissa bits,
 //! so the cell index is `bits(s) >> 43` and `|r| ≤ 2^-10`; for `|n| ≤ 4` the truncation error
-//! `|C(n,6)| r^6 ≤ 84 · 2^-60` is below 7.3e-17. The table covers `s ∈ [2^-8, 2^4)` (12 octaves,
+//! `|C(n,6)| r^6 ≤ 100 · 2^-60` is below 8.7e-17 (the table is used when `|C(n,6)| ≤ 100` and
+//! `|n| ≤ 8`, e.g. every `n ∈ [−4, 8]`). The table covers `s ∈ [2^-8, 2^4)` (12 octaves,
 //! 6144 cells of 16 bytes; the physically relevant `1 + Z ∈ [0.3, 1.7]` touches about 20 KB of it);
-//! outside it, or for `|n| > 4`, `powf` is used. The table entries are `powf(s_i, n)` and `1/s_i`,
+//! outside it, or for other `n`, `powf` is used. The table entries are `powf(s_i, n)` and `1/s_i`,
 //! computed once per model, deterministically. The tests bound the error against `powf` by 1e-15
 //! relative.
 
@@ -29,8 +30,11 @@ const S_MIN: f64 = 1.0 / 256.0;
 const OCTAVES: u64 = 12;
 /// Number of cells.
 const CELLS: u64 = OCTAVES << CELL_BITS;
-/// Largest `|n|` handled by the series (see the truncation bound above).
-const N_MAX: f64 = 4.0;
+/// Largest `|C(n, 6)|` for which the series is used: the truncation error is then at most
+/// `100 · 2^-60 ≈ 8.7e-17` (the later terms shrink by `|n − k|/(k + 1) · 2^-10` each).
+const C6_MAX: f64 = 100.0;
+/// Largest `|n|` considered for the table (keeps the tail ratio `|n − k|/(k + 1)` below 2).
+const N_MAX: f64 = 8.0;
 
 /// `s ↦ s^n` for one fixed exponent `n`.
 #[derive(Clone)]
@@ -70,7 +74,8 @@ impl PowTable {
             c *= (n - k as f64) / (k as f64 + 1.0);
             *b = c;
         }
-        let cells: Arc<[[f64; 2]]> = if n == 0.0 || n.abs() > N_MAX {
+        let c6 = binomial[4] * (n - 5.0) / 6.0;
+        let cells: Arc<[[f64; 2]]> = if n == 0.0 || n.abs() > N_MAX || c6.abs() > C6_MAX {
             Arc::from(Vec::new())
         } else {
             (0..CELLS)
@@ -83,23 +88,44 @@ impl PowTable {
         Self { n, binomial, cells }
     }
 
-    /// `s^n` for `s > 0` (any other `s` gives `powf`'s answer).
+    /// The table cell of `s` and the series `c1 r + … + c5 r^5`, if `s` is tabulated.
     #[inline(always)]
-    pub(crate) fn pow(&self, s: f64) -> f64 {
+    fn cell(&self, s: f64) -> Option<(f64, f64)> {
         let bits = s.to_bits();
         let i = (bits >> SHIFT).wrapping_sub(BASE) as usize;
-        if let Some(&[p, inv]) = self.cells.get(i) {
+        self.cells.get(i).map(|&[p, inv]| {
             let r = (s - node_of(bits)) * inv;
             let [c1, c2, c3, c4, c5] = self.binomial;
-            // p (1 + c1 r + … + c5 r^5), Estrin's scheme (short dependency chain).
+            // Estrin's scheme (short dependency chain).
             let r2 = r * r;
             let low = c1 * r + r2 * (c2 + c3 * r);
             let high = (r2 * r2) * (c4 + c5 * r);
-            p + p * (low + high)
+            (p, low + high)
+        })
+    }
+
+    /// `s^n` for `s > 0` (any other `s` gives `powf`'s answer).
+    #[inline(always)]
+    pub(crate) fn pow(&self, s: f64) -> f64 {
+        if let Some((p, series)) = self.cell(s) {
+            p + p * series
         } else if self.n == 0.0 {
             1.0
         } else {
             s.powf(self.n)
+        }
+    }
+
+    /// `s^n − 1` for `s > 0`, without cancellation beyond the rounding of `s` itself near `s = 1`
+    /// (`p − 1` is exact there by Sterbenz' lemma).
+    #[inline(always)]
+    pub(crate) fn pow_m1(&self, s: f64) -> f64 {
+        if let Some((p, series)) = self.cell(s) {
+            (p - 1.0) + p * series
+        } else if self.n == 0.0 {
+            0.0
+        } else {
+            (self.n * s.ln()).exp_m1()
         }
     }
 }
@@ -140,6 +166,30 @@ mod tests {
     }
 
     #[test]
+    fn pow_m1_is_accurate_near_one_and_large_exponents_use_the_table() {
+        // s^n − 1 against expm1(n·log1p(s − 1)) from libm: absolute error below 4 ulp of
+        // max(s^n, |s^n − 1|) (p: 1 ulp, p − 1 and the final sum: 0.5 ulp each, the reference: ≤ 2 ulp
+        // with the rounding of n·log1p). No cancellation loss near s = 1.
+        for n in [4.422, 4.076, 1.0, -0.2204, 7.9] {
+            let t = PowTable::new(n);
+            assert!(!t.cells.is_empty(), "n = {n} tabulated");
+            for i in -2000..=2000 {
+                let z = i as f64 * 1e-4;
+                let s = 1.0 + z;
+                let exact = (n * (s - 1.0).ln_1p()).exp_m1();
+                let scale = s.powf(n).max(exact.abs());
+                assert!(
+                    (t.pow_m1(s) - exact).abs() < 4.0 * f64::EPSILON * scale,
+                    "n = {n}, s = {s}: {:e} vs scale {scale:e}, pow err {:e}",
+                    t.pow_m1(s) - exact,
+                    (t.pow(s) - s.powf(n)) / s.powf(n)
+                );
+            }
+        }
+        assert_eq!(PowTable::new(0.0).pow_m1(1.7).to_bits(), 0.0f64.to_bits());
+    }
+
+    #[test]
     fn cell_edges_and_nodes() {
         // Both ends of a cell, where |r| is largest, and the nodes themselves.
         let t = PowTable::new(-0.2204);
@@ -158,9 +208,12 @@ mod tests {
         for s in [1e-300, 0.3, 1.0, 2.5, 1e300] {
             assert_eq!(t.pow(s).to_bits(), 1.0f64.to_bits());
         }
-        let t = PowTable::new(7.5);
-        for s in [1e-3, 0.7, 1.3, 40.0] {
-            assert_eq!(t.pow(s).to_bits(), s.powf(7.5).to_bits());
+        for n in [-7.5, 9.0] {
+            // |C(−7.5, 6)| = 2.4e3 > 100 and |n| > 8: powf.
+            let t = PowTable::new(n);
+            for s in [1e-3, 0.7, 1.3, 40.0] {
+                assert_eq!(t.pow(s).to_bits(), s.powf(n).to_bits());
+            }
         }
         // Outside the table: powf itself.
         let t = PowTable::new(-0.5);

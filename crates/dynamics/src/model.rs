@@ -306,9 +306,13 @@ impl Oscillator for TaylorModel {
 ///
 /// separated (`1 + Z ≤ 0`): the contact force and all contact damping vanish,
 /// `g = 2ζ_s Z' + (1−β_n) Z − β_n/α`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct FullModel {
     params: PowerLawParams,
+    /// `s ↦ s^n`
+    damping_pow: PowTable,
+    /// `s ↦ s^α`
+    stiffness_pow: PowTable,
     c1: f64,
     c2: f64,
     cs: f64,
@@ -321,6 +325,8 @@ impl FullModel {
     pub fn new(params: PowerLawParams) -> Self {
         Self {
             params,
+            damping_pow: PowTable::new(params.damping_index),
+            stiffness_pow: PowTable::new(params.alpha),
             c1: 2.0 * params.zeta1,
             c2: 2.0 * params.zeta2,
             cs: 2.0 * params.zeta_suspension,
@@ -348,14 +354,23 @@ impl FullModel {
     }
 }
 
+impl PartialEq for FullModel {
+    /// Two models are equal when their parameters are (everything else is derived from them).
+    fn eq(&self, other: &Self) -> bool {
+        self.params == other.params
+    }
+}
+
 impl Oscillator for FullModel {
-    #[inline]
+    #[inline(always)]
     fn g(&self, z: f64, v: f64) -> f64 {
         let linear = (1.0 - self.params.beta_n) * z;
         if 1.0 + z > 0.0 {
-            let l = z.ln_1p();
-            let damping = self.c1 + self.c2 * (self.params.damping_index * l).exp();
-            damping * v + linear + self.b_over_a * (self.params.alpha * l).exp_m1()
+            let s = 1.0 + z;
+            let early = linear + self.c1 * v;
+            early
+                + (self.c2 * v) * self.damping_pow.pow(s)
+                + self.b_over_a * self.stiffness_pow.pow_m1(s)
         } else {
             self.cs * v + linear - self.b_over_a
         }
@@ -364,16 +379,15 @@ impl Oscillator for FullModel {
     #[inline]
     fn dg_dz(&self, z: f64, v: f64) -> f64 {
         let PowerLawParams {
-            alpha,
             damping_index: n,
             beta_n,
             ..
         } = self.params;
         if 1.0 + z > 0.0 {
-            let l = z.ln_1p();
-            self.c2 * n * ((n - 1.0) * l).exp() * v
+            let s = 1.0 + z;
+            self.c2 * n * self.damping_pow.pow(s) / s * v
                 + (1.0 - beta_n)
-                + beta_n * ((alpha - 1.0) * l).exp()
+                + beta_n * self.stiffness_pow.pow(s) / s
         } else {
             1.0 - beta_n
         }
@@ -382,13 +396,13 @@ impl Oscillator for FullModel {
     #[inline]
     fn dg_dv(&self, z: f64, _v: f64) -> f64 {
         if 1.0 + z > 0.0 {
-            self.c1 + self.c2 * (self.params.damping_index * z.ln_1p()).exp()
+            self.c1 + self.c2 * self.damping_pow.pow(1.0 + z)
         } else {
             self.cs
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn regime(&self, z: f64, _v: f64) -> Regime {
         if 1.0 + z > 0.0 {
             Regime::Contact
