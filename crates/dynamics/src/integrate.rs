@@ -35,7 +35,8 @@ impl State {
 #[serde(rename_all = "lowercase")]
 pub enum Integrator {
     /// Classical fixed-step fourth-order Runge–Kutta (the paper's method), `steps_per_period` steps
-    /// per forcing period.
+    /// per forcing period. Only first order across the full model's contact loss (see the crate
+    /// documentation): prefer [`Integrator::Adaptive`] there.
     Rk4,
     /// Adaptive embedded Dormand–Prince 8(5,3) (ode_solvers' `Dop853`) with tolerances
     /// `adaptive_rtol`/`adaptive_atol`, sampled by dense output.
@@ -76,7 +77,7 @@ pub enum FailureReason {
     StepCap,
     /// The step size fell below the rounding level of the time.
     StepSizeUnderflow,
-    /// The stiffness detector of DOP853 fired.
+    /// The stiffness detector of DOP853 fired (it is switched off by default; kept for completeness).
     Stiffness,
     /// The dense output did not cover the whole sampling grid.
     DenseOutputShort,

@@ -403,3 +403,42 @@ fn default_settle_is_close_to_a_strict_settle() {
         );
     }
 }
+
+#[test]
+#[ignore = "slow (about a minute in release): run with `cargo test --release -- --ignored`"]
+fn full_model_rk4_and_adaptive_agree_while_in_contact() {
+    // The full model: wherever neither run lost contact, RK4 and DOP853 agree on S1 to 1e-4. Through
+    // contact loss the damping jumps (the b and ζ2 parts vanish) and, for n < 0, (1+Z)^n is singular
+    // at Z = −1, so fixed-step RK4 is only first order there; those points are reported, not asserted.
+    for case in &PAPER_CASES {
+        let m = PowerLawModel::new(ModelKind::Full, case.params());
+        let rk4 = SweepSettings::default();
+        let adaptive = SweepSettings {
+            steady: SteadyStateSettings {
+                integrator: Integrator::Adaptive,
+                ..SteadyStateSettings::default()
+            },
+            ..rk4
+        };
+        let (r, a) = (
+            sweep(&m, case.force, &rk4).unwrap(),
+            sweep(&m, case.force, &adaptive).unwrap(),
+        );
+        let (mut in_contact, mut separated, mut n_sep): (f64, f64, usize) = (0.0, 0.0, 0);
+        for (p, q) in r.up.iter().zip(&a.up).chain(r.down.iter().zip(&a.down)) {
+            let d = (p.s1.unwrap() - q.s1.unwrap()).abs();
+            if p.contact_loss || q.contact_loss {
+                separated = separated.max(d);
+                n_sep += 1;
+            } else {
+                assert!(d < 1e-4, "{}: Ω = {}: {d:e}", case.label, p.omega);
+                in_contact = in_contact.max(d);
+            }
+        }
+        eprintln!(
+            "{} (full model): max |ΔS1| in contact {in_contact:.2e}; {n_sep} points with contact loss, \
+             max |ΔS1| there {separated:.2e}; jumps RK4 {:?}/{:?}, adaptive {:?}/{:?}",
+            case.label, r.jump_up_omega, r.jump_down_omega, a.jump_up_omega, a.jump_down_omega
+        );
+    }
+}
