@@ -29,6 +29,15 @@ pub enum SweepError {
     /// The load-sharing layer failed.
     #[error(transparent)]
     Lubrication(#[from] LubricationError),
+    /// The dynamics failed.
+    #[error(transparent)]
+    Dynamics(#[from] wheelrail_dynamics::DynamicsError),
+    /// A damping law is needed for the dynamics but the scenario's damping curve has none.
+    #[error("{reason}")]
+    NoDampingLaw {
+        /// Why, and what to do.
+        reason: String,
+    },
 }
 
 impl SweepError {

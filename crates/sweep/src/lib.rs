@@ -19,6 +19,7 @@
 mod error;
 pub mod plot;
 mod report;
+mod response;
 pub mod scenario;
 
 pub use error::SweepError;
@@ -27,7 +28,12 @@ pub use report::{
     ParameterIntervals, ScenarioSummary, StiffnessFitReport, characterize, load_share,
     load_share_grid,
 };
+pub use response::{
+    BackboneReport, BackboneReportPoint, FrcReport, OscillatorSpec, Peak, backbone,
+    damping_ratio_at_static_deflection, frequency_response, frequency_response_of, oscillator_of,
+};
 pub use scenario::{
-    CharacteristicSpec, CustomMedium, DampingName, ExcitationSpec, GeometrySpec, MaterialsSpec,
-    MediumSpec, OperationSpec, Scenario, SurfaceSpec, VehicleSpec,
+    BetaNRule, CharacteristicSpec, CustomMedium, DampingName, DynamicsSpec, ExcitationSpec,
+    GeometrySpec, IntegratorName, MaterialsSpec, MediumSpec, ModelName, OperationSpec, Scenario,
+    SurfaceSpec, VehicleSpec,
 };

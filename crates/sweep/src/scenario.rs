@@ -41,6 +41,8 @@ pub struct Scenario {
     pub characteristic: CharacteristicSpec,
     /// The harmonic excitation.
     pub excitation: ExcitationSpec,
+    /// The nonlinear dynamics (MODEL.md §5).
+    pub dynamics: DynamicsSpec,
 }
 
 /// The Greenwood–Williamson surface.
@@ -307,6 +309,165 @@ impl Default for ExcitationSpec {
     }
 }
 
+/// The equation of motion (MODEL.md §5.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModelName {
+    /// The paper's Eq. 22 (third-order Taylor expansion of the stiffness).
+    Taylor,
+    /// The un-truncated power law with contact loss.
+    Full,
+}
+
+/// The time integrator of the sweeps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum IntegratorName {
+    /// Fixed-step RK4 (the paper's method).
+    Rk4,
+    /// Adaptive embedded Runge–Kutta (DOP853).
+    Adaptive,
+}
+
+/// How β_n is set in the chain.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BetaNRule {
+    /// β_n = α k δ^{α−1}/k(δ) from the static equilibrium.
+    Computed,
+    /// β_n = 1, the paper's simplification (k1 ≪ k).
+    Unity,
+}
+
+macro_rules! names_from_str {
+    ($t:ty, $what:literal, $($name:literal => $v:expr),+) => {
+        impl std::str::FromStr for $t {
+            type Err = String;
+            fn from_str(s: &str) -> Result<Self, Self::Err> {
+                match s {
+                    $($name => Ok($v),)+
+                    _ => Err(format!(concat!("unknown ", $what, " '{}' (expected {})"), s,
+                        [$($name),+].join(", "))),
+                }
+            }
+        }
+    };
+}
+names_from_str!(ModelName, "model", "taylor" => ModelName::Taylor, "full" => ModelName::Full);
+names_from_str!(IntegratorName, "integrator", "rk4" => IntegratorName::Rk4,
+    "adaptive" => IntegratorName::Adaptive);
+names_from_str!(BetaNRule, "beta_n rule", "computed" => BetaNRule::Computed,
+    "unity" => BetaNRule::Unity);
+
+/// Frequency sweeps and backbones (MODEL.md §5.3–§5.4). Sweep defaults come from the dynamics
+/// crate's `SweepSettings::default()`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DynamicsSpec {
+    /// The equation of motion.
+    pub model: ModelName,
+    /// The time integrator.
+    pub integrator: IntegratorName,
+    /// Lowest dimensionless forcing frequency Ω = ω/ω_s of the sweeps.
+    pub omega_min: f64,
+    /// Highest Ω of the sweeps.
+    pub omega_max: f64,
+    /// Number of sweep points, Ω equally spaced, both ends included.
+    pub points: u32,
+    /// Refine the jump frequencies by bisection in Ω.
+    pub refine_jumps: bool,
+    /// β_n in the chain.
+    pub beta_n_rule: BetaNRule,
+    /// Largest initial displacement Z0 of the backbone (dimensionless, Z = z/δ).
+    pub z0_max: f64,
+    /// Number of backbone points, Z0 from 0 to `z0_max` inclusive.
+    pub backbone_points: u32,
+}
+
+impl Default for DynamicsSpec {
+    fn default() -> Self {
+        let d = wheelrail_dynamics::SweepSettings::default();
+        DynamicsSpec {
+            model: ModelName::Taylor,
+            integrator: match d.steady.integrator {
+                wheelrail_dynamics::Integrator::Rk4 => IntegratorName::Rk4,
+                wheelrail_dynamics::Integrator::Adaptive => IntegratorName::Adaptive,
+            },
+            omega_min: d.omega_min,
+            omega_max: d.omega_max,
+            points: d.points,
+            refine_jumps: d.refine_jumps,
+            beta_n_rule: BetaNRule::Computed,
+            z0_max: 0.5,
+            backbone_points: 51,
+        }
+    }
+}
+
+impl DynamicsSpec {
+    /// The sweep settings.
+    ///
+    /// # Errors
+    /// [`SweepError::InvalidScenario`] naming the `dynamics.*` key.
+    pub fn sweep_settings(&self) -> Result<wheelrail_dynamics::SweepSettings, SweepError> {
+        let mut s = wheelrail_dynamics::SweepSettings {
+            omega_min: self.omega_min,
+            omega_max: self.omega_max,
+            points: self.points,
+            refine_jumps: self.refine_jumps,
+            ..Default::default()
+        };
+        s.steady.integrator = match self.integrator {
+            IntegratorName::Rk4 => wheelrail_dynamics::Integrator::Rk4,
+            IntegratorName::Adaptive => wheelrail_dynamics::Integrator::Adaptive,
+        };
+        s.validate()
+            .map_err(|e| dynamics_key_error(e, "dynamics"))?;
+        Ok(s)
+    }
+
+    /// The model kind.
+    pub fn model_kind(&self) -> wheelrail_dynamics::ModelKind {
+        match self.model {
+            ModelName::Taylor => wheelrail_dynamics::ModelKind::Taylor,
+            ModelName::Full => wheelrail_dynamics::ModelKind::Full,
+        }
+    }
+}
+
+/// A dynamics input error re-keyed into the scenario's `section.field` (so the command line can
+/// name the flag); other errors pass through.
+pub(crate) fn dynamics_key_error(
+    e: wheelrail_dynamics::DynamicsError,
+    section: &str,
+) -> SweepError {
+    use wheelrail_dynamics::DynamicsError as D;
+    let key = |field: &str| -> &'static str {
+        // the few keys a dynamics error can name, as static strings
+        match (section, field) {
+            ("dynamics", "omega_min") => "dynamics.omega_min",
+            ("dynamics", "omega_max") => "dynamics.omega_max",
+            ("dynamics", "points") => "dynamics.points",
+            ("dynamics", "z0_max") => "dynamics.z0_max",
+            ("dynamics", "backbone_points") => "dynamics.backbone_points",
+            _ => "dynamics",
+        }
+    };
+    match e {
+        D::InvalidInput {
+            field,
+            value,
+            reason,
+        } => invalid(key(field), value, reason),
+        D::InvalidCount {
+            field,
+            value,
+            reason,
+        } => invalid(key(field), value as f64, reason),
+        other => SweepError::Dynamics(other),
+    }
+}
+
 /// `value` must be finite and > 0.
 pub(crate) fn positive(key: &'static str, value: f64) -> Result<f64, SweepError> {
     if !value.is_finite() {
@@ -399,6 +560,15 @@ impl Scenario {
             self.excitation.excitation_ratio,
         )?;
         self.characteristic_settings()?;
+        self.dynamics.sweep_settings()?;
+        positive("dynamics.z0_max", self.dynamics.z0_max)?;
+        if self.dynamics.backbone_points < 2 {
+            return Err(invalid(
+                "dynamics.backbone_points",
+                f64::from(self.dynamics.backbone_points),
+                "at least 2 points are needed",
+            ));
+        }
         self.surface_si().map(|_| ())
     }
 

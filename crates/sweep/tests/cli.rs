@@ -275,3 +275,185 @@ fn characterize_given_damping_and_its_errors() {
         "non-negative",
     );
 }
+
+/// The paper's σ = 0.4 µm, 200 km/h case, dimensionless (Tables 2–3 through MODEL.md §5.1).
+const PAPER_CASE: [&str; 10] = [
+    "--alpha",
+    "4.076",
+    "--damping-index",
+    "-0.2204",
+    "--zeta1",
+    "-0.03766",
+    "--zeta2",
+    "0.04312",
+    "--force",
+    "0.00703",
+];
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let o = wheelrail(args);
+    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    serde_json::from_str(&stdout(&o)).expect("one JSON value")
+}
+
+#[test]
+fn frc_json_has_both_sweeps_and_the_jumps() {
+    let mut args = vec![
+        "frc",
+        "--json",
+        "--points",
+        "25",
+        "--omega-min",
+        "0.85",
+        "--omega-max",
+        "1.0",
+    ];
+    args.extend(PAPER_CASE);
+    let v = json(&args);
+    for key in ["up", "down", "jump_up_omega", "jump_down_omega"] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    let up = v["up"].as_array().unwrap();
+    assert_eq!(up.len(), 25);
+    for key in ["omega", "s0", "s1", "s2", "contact_loss"] {
+        assert!(up[0].get(key).is_some(), "up[].{key}");
+    }
+    // softening with hysteresis: the up sweep jumps up above where the down sweep jumps down
+    let (ju, jd) = (
+        v["jump_up_omega"].as_f64().unwrap(),
+        v["jump_down_omega"].as_f64().unwrap(),
+    );
+    assert!(jd < ju && ju < 1.0, "jump up {ju}, jump down {jd}");
+}
+
+#[test]
+fn frc_linear_case_has_no_jumps() {
+    // on the default grid (step 0.005 in Ω): a coarse grid can show the MODEL.md §5.4 jump rule
+    // a false "jump" on the steep flank of a sharp linear resonance
+    let v = json(&[
+        "frc",
+        "--json",
+        "--alpha",
+        "1",
+        "--damping-index",
+        "0",
+        "--zeta1",
+        "0.05",
+        "--zeta2",
+        "0",
+        "--force",
+        "0.01",
+    ]);
+    assert!(v["jump_up_omega"].is_null() && v["jump_down_omega"].is_null());
+    // closed form S1 = F/sqrt((1 − Ω²)² + (2ζΩ)²) at every point
+    for p in v["up"].as_array().unwrap() {
+        let w = p["omega"].as_f64().unwrap();
+        let exact = 0.01 / ((1.0 - w * w).powi(2) + (0.1 * w).powi(2)).sqrt();
+        let s1 = p["s1"].as_f64().unwrap();
+        assert!(
+            (s1 / exact - 1.0).abs() < 1e-4,
+            "Omega {w}: {s1} vs {exact}"
+        );
+    }
+}
+
+#[test]
+fn frc_runs_the_chain_from_scenario_flags() {
+    let v = json(&["frc", "--json", "--points", "9", "--damping", "solid-only"]);
+    assert_eq!(v["source"], "chain");
+    let beta_n = v["oscillator"]["beta_n"].as_f64().unwrap();
+    assert!(beta_n < 1.0 && beta_n > 0.999, "beta_n computed: {beta_n}");
+    // the printed paper damping has no law: a clear error naming the way out
+    let o = wheelrail(&["frc", "--points", "9"]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert_eq!(err.trim_end().lines().count(), 1);
+    assert!(
+        err.contains("overdamped") && err.contains("--damping solid-only"),
+        "{err}"
+    );
+}
+
+#[test]
+fn frc_bad_input() {
+    let with = |extra: &[&str]| {
+        let mut a = vec!["frc"];
+        a.extend(PAPER_CASE);
+        a.extend(extra);
+        a.into_iter().map(String::from).collect::<Vec<_>>()
+    };
+    let run = |extra: &[&str], flag: &str, reason: &str| {
+        let a = with(extra);
+        let refs: Vec<&str> = a.iter().map(String::as_str).collect();
+        assert_input_error(&refs, flag, reason);
+    };
+    run(&["--omega-min", "0"], "--omega-min", "> 0");
+    run(
+        &["--omega-min", "1.3"],
+        "--omega-max",
+        "greater than omega_min",
+    );
+    run(&["--points", "0"], "--points", "at least 2");
+    run(
+        &["--integrator", "euler"],
+        "--integrator",
+        "unknown integrator",
+    );
+    run(&["--model", "exact"], "--model", "unknown model");
+    assert_input_error(
+        &[
+            "frc",
+            "--alpha",
+            "nan",
+            "--damping-index",
+            "0",
+            "--zeta1",
+            "0.1",
+            "--zeta2",
+            "0",
+            "--force",
+            "0.1",
+        ],
+        "--alpha",
+        "",
+    );
+    assert_input_error(&["frc", "--alpha", "4"], "--damping-index", "required");
+    let mut a = vec!["frc", "--sigma-um", "0.3"];
+    a.extend(PAPER_CASE);
+    assert_input_error(&a, "--sigma-um", "cannot be combined");
+    assert_input_error(&["frc", "--beta-n", "1"], "--beta-n", "dimensionless mode");
+}
+
+#[test]
+fn backbone_json_and_errors() {
+    let v = json(&[
+        "backbone", "--json", "--alpha", "4.076", "--points", "5", "--z0-max", "0.2",
+    ]);
+    let pts = v["points"].as_array().unwrap();
+    assert_eq!(pts.len(), 5);
+    assert_eq!(pts[0]["z0"].as_f64(), Some(0.0));
+    assert!((pts[4]["z0"].as_f64().unwrap() - 0.2).abs() < 1e-15);
+    for p in pts {
+        let (mms, num) = (
+            p["omega0_mms"].as_f64().unwrap(),
+            p["omega0_numerical"].as_f64().unwrap(),
+        );
+        assert!(mms <= 1.0 && (mms - num).abs() < 1e-3, "{p}");
+    }
+    // linear: Ω0 ≡ 1
+    let v = json(&["backbone", "--json", "--alpha", "1", "--points", "3"]);
+    for p in v["points"].as_array().unwrap() {
+        assert_eq!(p["omega0_mms"].as_f64(), Some(1.0));
+    }
+    assert_input_error(
+        &["backbone", "--alpha", "4", "--points", "1"],
+        "--points",
+        "at least 2",
+    );
+    assert_input_error(
+        &["backbone", "--alpha", "4", "--z0-max", "-1"],
+        "--z0-max",
+        "positive",
+    );
+    assert_input_error(&["backbone"], "--alpha", "required");
+}

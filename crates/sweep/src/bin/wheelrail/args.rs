@@ -6,7 +6,7 @@
 
 use clap::Args;
 use wheelrail_lubrication::MediumPreset;
-use wheelrail_sweep::{DampingName, MediumSpec, Scenario};
+use wheelrail_sweep::{DampingName, IntegratorName, MediumSpec, ModelName, Scenario};
 
 /// Flags that override the MODEL.md §1 scenario.
 #[derive(Args, Debug, Clone, Default)]
@@ -90,6 +90,22 @@ fn parse_damping(s: &str) -> Result<DampingName, String> {
 }
 
 impl CharacteristicArgs {
+    /// The first flag of this group that was given, if any.
+    pub fn first_given(&self) -> Option<&'static str> {
+        [
+            ("--damping", self.damping.is_some()),
+            ("--c", self.c.is_some()),
+            ("--n", self.n.is_some()),
+            ("--b", self.b.is_some()),
+            ("--window-low-factor", self.window_low_factor.is_some()),
+            ("--window-high-factor", self.window_high_factor.is_some()),
+            ("--curve-points", self.curve_points.is_some()),
+            ("--excitation-ratio", self.excitation_ratio.is_some()),
+        ]
+        .into_iter()
+        .find_map(|(f, given)| given.then_some(f))
+    }
+
     /// Applies the flags that were given to `s`.
     pub fn apply(&self, s: &mut Scenario) {
         let c = &mut s.characteristic;
@@ -125,6 +141,37 @@ fn parse_medium(s: &str) -> Result<MediumPreset, String> {
 }
 
 impl ScenarioArgs {
+    /// The first flag of this group that was given, if any.
+    pub fn first_given(&self) -> Option<&'static str> {
+        [
+            ("--sigma-um", self.sigma_um.is_some()),
+            ("--speed-kmh", self.speed_kmh.is_some()),
+            ("--medium", self.medium.is_some()),
+            ("--load-kn", self.load_kn.is_some()),
+            (
+                "--asperity-density-per-m2",
+                self.asperity_density_per_m2.is_some(),
+            ),
+            ("--asperity-radius-um", self.asperity_radius_um.is_some()),
+            ("--contact-length-m", self.contact_length_m.is_some()),
+            ("--wheel-radius-m", self.wheel_radius_m.is_some()),
+            ("--nominal-area-m2", self.nominal_area_m2.is_some()),
+            ("--wheel-mass-kg", self.wheel_mass_kg.is_some()),
+            ("--axle-load-t", self.axle_load_t.is_some()),
+            (
+                "--suspension-stiffness-n-per-m",
+                self.suspension_stiffness_n_per_m.is_some(),
+            ),
+            (
+                "--suspension-damping-n-s-per-m",
+                self.suspension_damping_n_s_per_m.is_some(),
+            ),
+            ("--contact-loss-factor", self.contact_loss_factor.is_some()),
+        ]
+        .into_iter()
+        .find_map(|(f, given)| given.then_some(f))
+    }
+
     /// The default scenario with these flags applied.
     pub fn scenario(&self) -> Scenario {
         let mut s = Scenario::default();
@@ -189,16 +236,23 @@ pub fn with_scenario_defaults(cmd: clap::Command) -> clap::Command {
             }
         })
     };
+    // flags whose scenario key has another name in that subcommand
+    let alias = |sub: &str, id: &str| -> String {
+        match (sub, id) {
+            ("backbone", "points") => "backbone_points".to_owned(),
+            _ => id.to_owned(),
+        }
+    };
     let subs: Vec<String> = cmd
         .get_subcommands()
         .map(|s| s.get_name().to_owned())
         .collect();
     let mut cmd = cmd;
     for sub in subs {
-        cmd = cmd.mut_subcommand(sub, |mut sc| {
+        cmd = cmd.mut_subcommand(sub.clone(), |mut sc| {
             let ids: Vec<String> = sc.get_arguments().map(|a| a.get_id().to_string()).collect();
             for id in ids {
-                if let Some(d) = lookup(&id) {
+                if let Some(d) = lookup(&alias(&sub, &id)) {
                     sc = sc.mut_arg(&id, |a| {
                         let help = a.get_help().map(|h| h.to_string()).unwrap_or_default();
                         a.help(format!("{help} [default: {d}]"))
@@ -209,4 +263,61 @@ pub fn with_scenario_defaults(cmd: clap::Command) -> clap::Command {
         });
     }
     cmd
+}
+
+/// Flags of the frequency sweeps (scenario section `dynamics`).
+#[derive(Args, Debug, Clone, Default)]
+pub struct SweepArgs {
+    /// Lowest dimensionless forcing frequency Ω = ω/ω_s of the sweeps.
+    #[arg(long, value_name = "OMEGA", allow_negative_numbers = true)]
+    pub omega_min: Option<f64>,
+    /// Highest Ω of the sweeps.
+    #[arg(long, value_name = "OMEGA", allow_negative_numbers = true)]
+    pub omega_max: Option<f64>,
+    /// Number of sweep points (Ω equally spaced, both ends included).
+    #[arg(long, value_name = "N")]
+    pub points: Option<u32>,
+    /// Time integrator: rk4 (fixed step, the paper's method) or adaptive (DOP853).
+    #[arg(long, value_name = "METHOD", value_parser = parse_integrator)]
+    pub integrator: Option<IntegratorName>,
+    /// Equation of motion: taylor (the paper's Eq. 22) or full (un-truncated power law with
+    /// contact loss).
+    #[arg(long, value_name = "MODEL", value_parser = parse_model)]
+    pub model: Option<ModelName>,
+    /// Refine the jump frequencies by bisection in Ω (to 1e-4).
+    #[arg(long)]
+    pub refine_jumps: bool,
+}
+
+fn parse_integrator(s: &str) -> Result<IntegratorName, String> {
+    s.parse()
+}
+
+fn parse_model(s: &str) -> Result<ModelName, String> {
+    s.parse()
+}
+
+impl SweepArgs {
+    /// Applies the flags that were given to `s`.
+    pub fn apply(&self, s: &mut Scenario) {
+        let d = &mut s.dynamics;
+        if let Some(v) = self.omega_min {
+            d.omega_min = v;
+        }
+        if let Some(v) = self.omega_max {
+            d.omega_max = v;
+        }
+        if let Some(v) = self.points {
+            d.points = v;
+        }
+        if let Some(v) = self.integrator {
+            d.integrator = v;
+        }
+        if let Some(v) = self.model {
+            d.model = v;
+        }
+        if self.refine_jumps {
+            d.refine_jumps = true;
+        }
+    }
 }

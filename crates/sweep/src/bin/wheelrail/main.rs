@@ -6,7 +6,9 @@
 //! the reason; a computation that fails exits with status 1 and a one-line message.
 
 mod args;
+mod backbone;
 mod characterize;
+mod frc;
 mod loadshare;
 mod output;
 
@@ -29,6 +31,11 @@ enum Command {
     /// Force–deflection and damping characteristics, their power-law fits and the dimensionless
     /// parameters of the equation of motion (MODEL.md §4, §5.1).
     Characterize(characterize::CharacterizeArgs),
+    /// Natural-frequency backbone: Eq. 36 beside the numerical free vibration (MODEL.md §5.3).
+    Backbone(backbone::BackboneArgs),
+    /// Frequency-response curves by up and down sweeps with jump detection (MODEL.md §5.4), from
+    /// dimensionless parameters or from the scenario through the whole chain.
+    Frc(frc::FrcArgs),
 }
 
 fn main() -> ExitCode {
@@ -43,6 +50,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Loadshare(a) => loadshare::run(&a),
         Command::Characterize(a) => characterize::run(&a),
+        Command::Backbone(a) => backbone::run(&a),
+        Command::Frc(a) => frc::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -25,6 +25,16 @@ impl Failure {
                 "{} is required: {reason}",
                 crate::args::flag_of(key)
             )),
+            SweepError::Dynamics(wheelrail_dynamics::DynamicsError::InvalidInput {
+                field,
+                value,
+                reason,
+            }) => Failure::Input(format!("{} {value}: {reason}", crate::args::flag_of(field))),
+            SweepError::Dynamics(wheelrail_dynamics::DynamicsError::InvalidCount {
+                field,
+                value,
+                reason,
+            }) => Failure::Input(format!("{} {value}: {reason}", crate::args::flag_of(field))),
             other => Failure::Compute(one_line(&other.to_string())),
         }
     }
@@ -65,13 +75,18 @@ pub fn clap_error(e: clap::Error) -> ExitCode {
             }
         }
         _ => {
+            // clap's message runs over several lines (the conflicting flag on the next line, a
+            // tip, the usage); keep the message proper and put it on one line
             let rendered = e.render().to_string();
-            let first = rendered
+            let message: Vec<&str> = rendered
                 .lines()
-                .find(|l| !l.trim().is_empty())
-                .unwrap_or("invalid arguments");
-            let msg = first.strip_prefix("error: ").unwrap_or(first);
-            eprintln!("error: {}", one_line(msg));
+                .map(str::trim)
+                .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+                .filter(|l| !l.is_empty() && !l.starts_with("tip:"))
+                .collect();
+            let joined = one_line(&message.join(" "));
+            let msg = joined.strip_prefix("error: ").unwrap_or(&joined);
+            eprintln!("error: {msg}");
             ExitCode::from(2)
         }
     }

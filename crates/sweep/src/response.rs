@@ -1,0 +1,265 @@
+//! The nonlinear dynamics of a scenario (MODEL.md §5): backbones and frequency responses.
+
+use serde::Serialize;
+use wheelrail_dynamics::{
+    BackboneSettings, FreeVibrationOutcome, PowerLawModel, PowerLawParams, SweepResult,
+    taylor_backbone,
+};
+
+use crate::error::SweepError;
+use crate::report::{CharacterizeReport, characterize};
+use crate::scenario::{BetaNRule, DynamicsSpec, IntegratorName, ModelName, Scenario};
+
+/// The dimensionless oscillator of Eq. 22 (MODEL.md §5.1–§5.2).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct OscillatorSpec {
+    /// Stiffness index α.
+    pub alpha: f64,
+    /// Damping index n.
+    pub damping_index: f64,
+    /// ζ1 = (c1 + b)/(2 m ω_s).
+    pub zeta1: f64,
+    /// ζ2 = c δ^n/(2 m ω_s).
+    pub zeta2: f64,
+    /// Non-linear stiffness rate β_n.
+    pub beta_n: f64,
+    /// The suspension's part of ζ1 (the full model's damping after contact loss).
+    pub zeta_suspension: f64,
+    /// Dimensionless forcing amplitude F.
+    pub force: f64,
+}
+
+impl OscillatorSpec {
+    /// The model of kind `model` with these parameters.
+    ///
+    /// # Errors
+    /// [`SweepError::Dynamics`] for invalid parameters (the error names the parameter).
+    pub fn model(&self, model: ModelName) -> Result<PowerLawModel, SweepError> {
+        let params = PowerLawParams::new(
+            self.alpha,
+            self.damping_index,
+            self.zeta1,
+            self.zeta2,
+            self.beta_n,
+        )?
+        .with_zeta_suspension(self.zeta_suspension)?;
+        let kind = match model {
+            ModelName::Taylor => wheelrail_dynamics::ModelKind::Taylor,
+            ModelName::Full => wheelrail_dynamics::ModelKind::Full,
+        };
+        Ok(PowerLawModel::new(kind, params))
+    }
+}
+
+/// A peak of a sweep.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Peak {
+    /// Ω at the largest S1.
+    pub omega: f64,
+    /// The largest S1.
+    pub s1: f64,
+}
+
+/// A frequency-response computation: the oscillator, how it was obtained, and both sweeps.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FrcReport {
+    /// `dimensionless` (parameters given) or `chain` (computed from a scenario).
+    pub source: &'static str,
+    /// The equation of motion.
+    pub model: ModelName,
+    /// The integrator.
+    pub integrator: IntegratorName,
+    /// The oscillator.
+    pub oscillator: OscillatorSpec,
+    /// The largest S1 of the up sweep.
+    pub peak_up: Option<Peak>,
+    /// The largest S1 of the down sweep.
+    pub peak_down: Option<Peak>,
+    /// Points of either sweep that lost contact.
+    pub contact_loss_points: usize,
+    /// The sweeps: `up`, `down`, `jump_up_omega`, `jump_down_omega`, `jumps`.
+    #[serde(flatten)]
+    pub sweep: SweepResult,
+}
+
+fn peak(points: &[wheelrail_dynamics::SweepPoint]) -> Option<Peak> {
+    points
+        .iter()
+        .filter_map(|p| p.s1.map(|s1| Peak { omega: p.omega, s1 }))
+        .max_by(|a, b| a.s1.total_cmp(&b.s1))
+}
+
+/// Runs the up and down sweeps of `oscillator` with the sweep settings of `spec`.
+///
+/// # Errors
+/// [`SweepError::InvalidScenario`] for bad sweep settings (keys `dynamics.*`);
+/// [`SweepError::Dynamics`] for bad oscillator parameters.
+pub fn frequency_response(
+    oscillator: &OscillatorSpec,
+    spec: &DynamicsSpec,
+    source: &'static str,
+) -> Result<FrcReport, SweepError> {
+    let settings = spec.sweep_settings()?;
+    let model = oscillator.model(spec.model)?;
+    let sweep = wheelrail_dynamics::sweep(&model, oscillator.force, &settings)?;
+    Ok(FrcReport {
+        source,
+        model: spec.model,
+        integrator: spec.integrator,
+        oscillator: *oscillator,
+        peak_up: peak(&sweep.up),
+        peak_down: peak(&sweep.down),
+        contact_loss_points: sweep
+            .up
+            .iter()
+            .chain(&sweep.down)
+            .filter(|p| p.contact_loss)
+            .count(),
+        sweep,
+    })
+}
+
+/// The oscillator of a scenario: the characteristic curve, its fits and §5.1.
+///
+/// # Errors
+/// [`SweepError::NoDampingLaw`] when the scenario's damping curve has no law (the printed `paper`
+/// model), with the damping ratio it would give at δ; otherwise as [`characterize`].
+pub fn oscillator_of(
+    scenario: &Scenario,
+) -> Result<(CharacterizeReport, OscillatorSpec), SweepError> {
+    let report = characterize(scenario)?;
+    let (Some(zeta1), Some(zeta2)) = (report.zeta1, report.zeta2) else {
+        let zeta_at_delta = damping_ratio_at_static_deflection(&report);
+        return Err(SweepError::NoDampingLaw {
+            reason: format!(
+                "the {} damping curve cannot be summarised by C_t = c z^n + b ({}); at the static \
+                 deflection it gives a damping ratio of {:.3e}{}; use --damping solid-only or \
+                 --damping given (scenario key characteristic.damping)",
+                report.damping_model,
+                report.damping_fit_error.as_deref().unwrap_or("no law"),
+                zeta_at_delta,
+                if zeta_at_delta > 1.0 {
+                    ", an overdamped contact with no resonance"
+                } else {
+                    ""
+                }
+            ),
+        });
+    };
+    let beta_n = match scenario.dynamics.beta_n_rule {
+        BetaNRule::Computed => report.beta_n,
+        BetaNRule::Unity => 1.0,
+    };
+    let osc = OscillatorSpec {
+        alpha: report.stiffness_fit.alpha,
+        damping_index: report.damping_fit.as_ref().map_or(0.0, |d| d.n),
+        zeta1,
+        zeta2,
+        beta_n,
+        zeta_suspension: report.zeta_suspension,
+        force: report.force_amplitude,
+    };
+    Ok((report, osc))
+}
+
+/// C_t/(2 m ω_s) interpolated on the characteristic curve at the static deflection δ (linear in
+/// ln z between the neighbouring points, clamped at the ends): the damping ratio of the raw curve,
+/// available even when no law fits it.
+pub fn damping_ratio_at_static_deflection(report: &CharacterizeReport) -> f64 {
+    let c = &report.curve;
+    let delta = report.static_deflection_m;
+    let ct = match c.iter().position(|p| p.deflection_m >= delta) {
+        Some(0) | None if c.is_empty() => return f64::NAN,
+        Some(0) => c[0].damping_n_s_per_m,
+        None => c[c.len() - 1].damping_n_s_per_m,
+        Some(i) => {
+            let (a, b) = (&c[i - 1], &c[i]);
+            let w = (delta / a.deflection_m).ln() / (b.deflection_m / a.deflection_m).ln();
+            a.damping_n_s_per_m + w * (b.damping_n_s_per_m - a.damping_n_s_per_m)
+        }
+    };
+    // m from ω_s and k(δ): m = k(δ)/ω_s²
+    let m = report.total_stiffness_n_per_m / report.natural_frequency_rad_s.powi(2);
+    ct / (2.0 * m * report.natural_frequency_rad_s)
+}
+
+/// The chain: scenario → characteristic → §5.1 → sweeps.
+///
+/// # Errors
+/// As [`oscillator_of`] and [`frequency_response`].
+pub fn frequency_response_of(
+    scenario: &Scenario,
+) -> Result<(CharacterizeReport, FrcReport), SweepError> {
+    let (report, osc) = oscillator_of(scenario)?;
+    let frc = frequency_response(&osc, &scenario.dynamics, "chain")?;
+    Ok((report, frc))
+}
+
+/// One point of a backbone as reported.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BackboneReportPoint {
+    /// Initial displacement Z0 (dimensionless).
+    pub z0: f64,
+    /// Eq. 36.
+    pub omega0_mms: f64,
+    /// The numerical natural frequency (`None` when the free vibration is not periodic).
+    pub omega0_numerical: Option<f64>,
+    /// What the free vibration did: `periodic`, `contact-loss`, `escaped` or `no-return`.
+    pub outcome: &'static str,
+}
+
+/// The backbone of the conservative Taylor model: Eq. 36 beside the numerical natural frequency.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BackboneReport {
+    /// α.
+    pub alpha: f64,
+    /// β_n.
+    pub beta_n: f64,
+    /// The points, Z0 from 0 to z0_max.
+    pub points: Vec<BackboneReportPoint>,
+}
+
+/// Computes the backbone for `alpha`, `beta_n` with the backbone settings of `spec`.
+///
+/// # Errors
+/// [`SweepError::InvalidScenario`] for bad `dynamics.z0_max`/`dynamics.backbone_points`;
+/// [`SweepError::Dynamics`] for bad α or β_n.
+pub fn backbone(
+    alpha: f64,
+    beta_n: f64,
+    spec: &DynamicsSpec,
+) -> Result<BackboneReport, SweepError> {
+    crate::scenario::positive("dynamics.z0_max", spec.z0_max)?;
+    if spec.backbone_points < 2 {
+        return Err(crate::scenario::invalid(
+            "dynamics.backbone_points",
+            f64::from(spec.backbone_points),
+            "at least 2 points are needed",
+        ));
+    }
+    let points = taylor_backbone(
+        alpha,
+        beta_n,
+        spec.z0_max,
+        spec.backbone_points,
+        &BackboneSettings::default(),
+    )?;
+    Ok(BackboneReport {
+        alpha,
+        beta_n,
+        points: points
+            .iter()
+            .map(|p| BackboneReportPoint {
+                z0: p.z0,
+                omega0_mms: p.omega0_mms,
+                omega0_numerical: p.omega0_numerical,
+                outcome: match p.free_vibration.outcome {
+                    FreeVibrationOutcome::Periodic { .. } => "periodic",
+                    FreeVibrationOutcome::ContactLoss { .. } => "contact-loss",
+                    FreeVibrationOutcome::Escaped { .. } => "escaped",
+                    FreeVibrationOutcome::NoReturn { .. } => "no-return",
+                },
+            })
+            .collect(),
+    })
+}
