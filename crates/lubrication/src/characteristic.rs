@@ -287,12 +287,7 @@ pub fn characterize(
             DampingModel::Given { c, n, b } => c * deflection.powf(n) + b,
         };
         if !total.is_finite() {
-            return Err(LubricationError::InvalidInput {
-                field: "damping",
-                value: total,
-                reason: "the damping model is not finite on the curve (no asperity contact at \
-                         this load makes Eq. 16 divide by a zero real area)",
-            });
+            return Err(LubricationError::InfiniteDamping { load_n: load });
         }
         curve.push(CurvePoint {
             force_n: load,

@@ -72,6 +72,16 @@ pub enum LubricationError {
         /// The root finder's message.
         message: String,
     },
+    /// The damping model is infinite at a load of the curve: Eq. 16 divides by the real contact
+    /// area, which is zero where the liquid carries everything (full film).
+    #[error(
+        "the damping of Eq. 16 is infinite at load {load_n:e} N: the film is full there (no \
+         asperity contact, A_a = 0)"
+    )]
+    InfiniteDamping {
+        /// The load (N).
+        load_n: f64,
+    },
     /// A characteristic-curve window is empty or inverted, or has too few points.
     #[error("load window [{low_n:e}, {high_n:e}] N with {points} points: {reason}")]
     InvalidWindow {

@@ -32,6 +32,12 @@ pub enum SweepError {
     /// The dynamics failed.
     #[error(transparent)]
     Dynamics(#[from] wheelrail_dynamics::DynamicsError),
+    /// The transcription of the paper's values is malformed (a defect of the repository).
+    #[error("the published values (crates/sweep/data/paper/published_values.json): {message}")]
+    PublishedData {
+        /// What is wrong.
+        message: String,
+    },
     /// A damping law is needed for the dynamics but the scenario's damping curve has none.
     #[error("{reason}")]
     NoDampingLaw {

@@ -17,12 +17,17 @@
 #![warn(missing_docs)]
 
 mod error;
+pub mod figures;
+pub mod outputs;
+pub mod paper;
+mod pipeline;
 pub mod plot;
 mod report;
 mod response;
 pub mod scenario;
 
 pub use error::SweepError;
+pub use pipeline::{Observer, RunResult, Silent, run_grid, run_scenario};
 pub use report::{
     CharacterizeReport, CurvePointReport, DampingFitReport, LoadShareReport, ParameterErrors,
     ParameterIntervals, ScenarioSummary, StiffnessFitReport, characterize, load_share,
@@ -30,10 +35,11 @@ pub use report::{
 };
 pub use response::{
     BackboneReport, BackboneReportPoint, FrcReport, OscillatorSpec, Peak, backbone,
-    damping_ratio_at_static_deflection, frequency_response, frequency_response_of, oscillator_of,
+    backbone_symmetric, damping_ratio_at_static_deflection, frequency_response,
+    frequency_response_of, oscillator_of,
 };
 pub use scenario::{
     BetaNRule, CharacteristicSpec, CustomMedium, DampingName, DynamicsSpec, ExcitationSpec,
-    GeometrySpec, IntegratorName, MaterialsSpec, MediumSpec, ModelName, OperationSpec, Scenario,
-    SurfaceSpec, VehicleSpec,
+    GeometrySpec, GridSpec, IntegratorName, MaterialsSpec, MediumSpec, ModelName, OperationSpec,
+    Scenario, SurfaceSpec, VehicleSpec,
 };

@@ -219,7 +219,8 @@ pub struct BackboneReport {
     pub points: Vec<BackboneReportPoint>,
 }
 
-/// Computes the backbone for `alpha`, `beta_n` with the backbone settings of `spec`.
+/// Computes the backbone for `alpha`, `beta_n` with the backbone settings of `spec`: Z0 from 0 to
+/// `spec.z0_max` in `spec.backbone_points` points.
 ///
 /// # Errors
 /// [`SweepError::InvalidScenario`] for bad `dynamics.z0_max`/`dynamics.backbone_points`;
@@ -229,6 +230,42 @@ pub fn backbone(
     beta_n: f64,
     spec: &DynamicsSpec,
 ) -> Result<BackboneReport, SweepError> {
+    check_backbone(spec)?;
+    Ok(BackboneReport {
+        alpha,
+        beta_n,
+        points: backbone_points(alpha, beta_n, spec.z0_max, spec.backbone_points)?,
+    })
+}
+
+/// As [`backbone`], on both sides: Z0 from −`z0_max` to `z0_max` (2·points − 1 points), since
+/// the quadratic term makes the backbone asymmetric.
+///
+/// # Errors
+/// As [`backbone`].
+pub fn backbone_symmetric(
+    alpha: f64,
+    beta_n: f64,
+    spec: &DynamicsSpec,
+) -> Result<BackboneReport, SweepError> {
+    check_backbone(spec)?;
+    let mut points = backbone_points(alpha, beta_n, -spec.z0_max, spec.backbone_points)?;
+    points.reverse();
+    points.pop(); // Z0 = 0 comes again from the right half
+    points.extend(backbone_points(
+        alpha,
+        beta_n,
+        spec.z0_max,
+        spec.backbone_points,
+    )?);
+    Ok(BackboneReport {
+        alpha,
+        beta_n,
+        points,
+    })
+}
+
+fn check_backbone(spec: &DynamicsSpec) -> Result<(), SweepError> {
     crate::scenario::positive("dynamics.z0_max", spec.z0_max)?;
     if spec.backbone_points < 2 {
         return Err(crate::scenario::invalid(
@@ -237,29 +274,29 @@ pub fn backbone(
             "at least 2 points are needed",
         ));
     }
-    let points = taylor_backbone(
-        alpha,
-        beta_n,
-        spec.z0_max,
-        spec.backbone_points,
-        &BackboneSettings::default(),
-    )?;
-    Ok(BackboneReport {
-        alpha,
-        beta_n,
-        points: points
-            .iter()
-            .map(|p| BackboneReportPoint {
-                z0: p.z0,
-                omega0_mms: p.omega0_mms,
-                omega0_numerical: p.omega0_numerical,
-                outcome: match p.free_vibration.outcome {
-                    FreeVibrationOutcome::Periodic { .. } => "periodic",
-                    FreeVibrationOutcome::ContactLoss { .. } => "contact-loss",
-                    FreeVibrationOutcome::Escaped { .. } => "escaped",
-                    FreeVibrationOutcome::NoReturn { .. } => "no-return",
-                },
-            })
-            .collect(),
-    })
+    Ok(())
+}
+
+/// Z0 from 0 to `z0_end` (either sign) in `points` points.
+fn backbone_points(
+    alpha: f64,
+    beta_n: f64,
+    z0_end: f64,
+    points: u32,
+) -> Result<Vec<BackboneReportPoint>, SweepError> {
+    let points = taylor_backbone(alpha, beta_n, z0_end, points, &BackboneSettings::default())?;
+    Ok(points
+        .iter()
+        .map(|p| BackboneReportPoint {
+            z0: p.z0,
+            omega0_mms: p.omega0_mms,
+            omega0_numerical: p.omega0_numerical,
+            outcome: match p.free_vibration.outcome {
+                FreeVibrationOutcome::Periodic { .. } => "periodic",
+                FreeVibrationOutcome::ContactLoss { .. } => "contact-loss",
+                FreeVibrationOutcome::Escaped { .. } => "escaped",
+                FreeVibrationOutcome::NoReturn { .. } => "no-return",
+            },
+        })
+        .collect())
 }

@@ -43,6 +43,33 @@ pub struct Scenario {
     pub excitation: ExcitationSpec,
     /// The nonlinear dynamics (MODEL.md §5).
     pub dynamics: DynamicsSpec,
+    /// A Cartesian grid of scenarios around this one (all lists optional).
+    pub grid: GridSpec,
+}
+
+/// Lists of values to run the scenario over: every combination, in the order roughness, speed,
+/// medium, excitation (the last varies fastest). An absent list keeps the scenario's value.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GridSpec {
+    /// Roughnesses σ (µm).
+    pub sigma_um: Option<Vec<f64>>,
+    /// Speeds (km/h).
+    pub speed_kmh: Option<Vec<f64>>,
+    /// Media.
+    pub medium: Option<Vec<MediumSpec>>,
+    /// Excitation ratios F_n.
+    pub excitation_ratio: Option<Vec<f64>>,
+}
+
+impl GridSpec {
+    /// True when no list is given.
+    pub fn is_empty(&self) -> bool {
+        self.sigma_um.is_none()
+            && self.speed_kmh.is_none()
+            && self.medium.is_none()
+            && self.excitation_ratio.is_none()
+    }
 }
 
 /// The Greenwood–Williamson surface.
@@ -234,6 +261,17 @@ pub enum DampingName {
     Given,
 }
 
+impl DampingName {
+    /// The name as written in files and on the command line.
+    pub const fn name(self) -> &'static str {
+        match self {
+            DampingName::Paper => "paper",
+            DampingName::SolidOnly => "solid-only",
+            DampingName::Given => "given",
+        }
+    }
+}
+
 impl std::str::FromStr for DampingName {
     type Err = String;
 
@@ -271,6 +309,13 @@ pub struct CharacteristicSpec {
     pub n: Option<f64>,
     /// b of a `given` damping law (N·s/m).
     pub b: Option<f64>,
+    /// Lower bound of the damping index n searched by the fit of C_t = c z^n + b.
+    pub damping_n_min: f64,
+    /// Upper bound of the damping index n searched by the fit.
+    pub damping_n_max: f64,
+    /// In `wheelrail run`: when the `paper` damping leaves the contact overdamped (or has no law),
+    /// run the dynamics with `solid-only` damping instead, and say so in the results.
+    pub solid_only_if_overdamped: bool,
 }
 
 impl Default for CharacteristicSpec {
@@ -289,6 +334,9 @@ impl Default for CharacteristicSpec {
             c: None,
             n: None,
             b: None,
+            damping_n_min: d.damping_fit.n_min,
+            damping_n_max: d.damping_fit.n_max,
+            solid_only_if_overdamped: true,
         }
     }
 }
@@ -653,13 +701,32 @@ impl Scenario {
                 }
             }
         }
+        if !(c.damping_n_min.is_finite()
+            && c.damping_n_max.is_finite()
+            && c.damping_n_min < c.damping_n_max)
+        {
+            return Err(invalid(
+                "characteristic.damping_n_min",
+                c.damping_n_min,
+                format!(
+                    "the damping-index range [{}, {}] must be finite and non-empty",
+                    c.damping_n_min, c.damping_n_max
+                ),
+            ));
+        }
+        let defaults = CharacteristicSettings::default();
         Ok(CharacteristicSettings {
             z0_rule: c.z0,
             window_low_factor: c.window_low_factor,
             window_high_factor: c.window_high_factor,
             points: c.curve_points,
             damping,
-            ..CharacteristicSettings::default()
+            damping_fit: wheelrail_fitting::OffsetPowerLawSettings {
+                n_min: c.damping_n_min,
+                n_max: c.damping_n_max,
+                ..defaults.damping_fit
+            },
+            ..defaults
         })
     }
 
@@ -811,6 +878,77 @@ impl Scenario {
             source,
         })?;
         Self::from_toml_str(&text, &origin)
+    }
+
+    /// The scenarios of the grid, in a fixed order (roughness, speed, medium, excitation; the last
+    /// varies fastest), each without a grid. Without a grid, the scenario itself.
+    ///
+    /// # Errors
+    /// [`SweepError::InvalidScenario`] for an empty list (key `grid.*`).
+    pub fn expand(&self) -> Result<Vec<Scenario>, SweepError> {
+        let g = &self.grid;
+        let list = |key: &'static str, v: &Option<Vec<f64>>, own: f64| match v {
+            Some(v) if v.is_empty() => Err(invalid(key, f64::NAN, "an empty list runs nothing")),
+            Some(v) => Ok(v.clone()),
+            None => Ok(vec![own]),
+        };
+        let sigmas = list("grid.sigma_um", &g.sigma_um, self.surface.sigma_um)?;
+        let speeds = list("grid.speed_kmh", &g.speed_kmh, self.operation.speed_kmh)?;
+        let ratios = list(
+            "grid.excitation_ratio",
+            &g.excitation_ratio,
+            self.excitation.excitation_ratio,
+        )?;
+        let media = match &g.medium {
+            Some(m) if m.is_empty() => {
+                return Err(invalid(
+                    "grid.medium",
+                    f64::NAN,
+                    "an empty list runs nothing",
+                ));
+            }
+            Some(m) => m.clone(),
+            None => vec![self.operation.medium.clone()],
+        };
+        let mut out = Vec::with_capacity(sigmas.len() * speeds.len() * media.len() * ratios.len());
+        for &sigma in &sigmas {
+            for &speed in &speeds {
+                for medium in &media {
+                    for &ratio in &ratios {
+                        let mut s = self.clone();
+                        s.grid = GridSpec::default();
+                        s.surface.sigma_um = sigma;
+                        s.operation.speed_kmh = speed;
+                        s.operation.medium = medium.clone();
+                        s.excitation.excitation_ratio = ratio;
+                        out.push(s);
+                    }
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// A stable 64-bit FNV-1a hash of the scenario's canonical TOML, as 16 hex digits: the same
+    /// inputs give the same hash on every machine and in every version that keeps the format.
+    pub fn hash(&self) -> String {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in self.to_toml_string().bytes() {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        format!("{h:016x}")
+    }
+
+    /// A short human label: σ, speed, medium and F_n.
+    pub fn label(&self) -> String {
+        format!(
+            "sigma {} um, {} km/h, {}, F_n {}",
+            self.surface.sigma_um,
+            self.operation.speed_kmh,
+            self.operation.medium.label(),
+            self.excitation.excitation_ratio
+        )
     }
 
     /// The scenario as TOML (every key, defaults included).

@@ -80,6 +80,12 @@ pub struct CharacteristicArgs {
     /// Number of loads on the characteristic curve (geometric sequence).
     #[arg(long, value_name = "N")]
     pub curve_points: Option<usize>,
+    /// Lower bound of the damping index n searched by the fit of C_t = c z^n + b.
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub damping_n_min: Option<f64>,
+    /// Upper bound of the damping index n searched by the fit.
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub damping_n_max: Option<f64>,
     /// Excitation ratio F_n = F_e/(m g), dimensionless.
     #[arg(long, value_name = "FN", allow_negative_numbers = true)]
     pub excitation_ratio: Option<f64>,
@@ -100,6 +106,8 @@ impl CharacteristicArgs {
             ("--window-low-factor", self.window_low_factor.is_some()),
             ("--window-high-factor", self.window_high_factor.is_some()),
             ("--curve-points", self.curve_points.is_some()),
+            ("--damping-n-min", self.damping_n_min.is_some()),
+            ("--damping-n-max", self.damping_n_max.is_some()),
             ("--excitation-ratio", self.excitation_ratio.is_some()),
         ]
         .into_iter()
@@ -129,6 +137,12 @@ impl CharacteristicArgs {
         }
         if let Some(v) = self.curve_points {
             c.curve_points = v;
+        }
+        if let Some(v) = self.damping_n_min {
+            c.damping_n_min = v;
+        }
+        if let Some(v) = self.damping_n_max {
+            c.damping_n_max = v;
         }
         if let Some(v) = self.excitation_ratio {
             s.excitation.excitation_ratio = v;

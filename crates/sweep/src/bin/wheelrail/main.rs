@@ -11,6 +11,7 @@ mod characterize;
 mod frc;
 mod loadshare;
 mod output;
+mod run;
 
 use std::process::ExitCode;
 
@@ -36,6 +37,9 @@ enum Command {
     /// Frequency-response curves by up and down sweeps with jump detection (MODEL.md §5.4), from
     /// dimensionless parameters or from the scenario through the whole chain.
     Frc(frc::FrcArgs),
+    /// Runs a scenario file (or its grid) through the whole chain and writes results.json, CSV
+    /// tables and plots.
+    Run(run::RunArgs),
 }
 
 fn main() -> ExitCode {
@@ -52,6 +56,7 @@ fn main() -> ExitCode {
         Command::Characterize(a) => characterize::run(&a),
         Command::Backbone(a) => backbone::run(&a),
         Command::Frc(a) => frc::run(&a),
+        Command::Run(a) => run::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,241 @@
+//! Panels for the pipeline's results, built on [`crate::plot`]: force–deflection with its fit,
+//! damping with its fit, natural-frequency backbones, frequency-response curves and spectra. The
+//! paper's multi-panel figures (`cargo xtask reproduce`) and `wheelrail run` both assemble these.
+
+use crate::plot::{Axis, LegendPosition, Marker, Panel, Scale, Series, SeriesColor, SeriesStyle};
+use crate::report::CharacterizeReport;
+use crate::response::{BackboneReport, FrcReport};
+
+/// A published law to draw beside ours (the paper's Tables 2–3), as (coefficient, exponent,
+/// offset): y = coefficient · z^exponent + offset.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PublishedLaw {
+    /// Coefficient.
+    pub coefficient: f64,
+    /// Exponent.
+    pub exponent: f64,
+    /// Offset.
+    pub offset: f64,
+}
+
+/// One case on a characteristic panel.
+#[derive(Clone, Copy, Debug)]
+pub struct CharacteristicCase<'a> {
+    /// Legend label (e.g. "σ = 0.4 µm").
+    pub label: &'a str,
+    /// The computed characteristic.
+    pub report: &'a CharacterizeReport,
+    /// The paper's law for the same case, if published.
+    pub published: Option<PublishedLaw>,
+}
+
+const UM: f64 = 1e6;
+
+fn deflection_range_m(report: &CharacterizeReport) -> (f64, f64) {
+    let first = report.curve.first().map_or(1e-7, |p| p.deflection_m);
+    let last = report.curve.last().map_or(1e-6, |p| p.deflection_m);
+    (first, last)
+}
+
+/// Force against deflection (Fig. 5): computed points, our fitted k z^α (solid), and the paper's
+/// published law (dotted) over the same deflections.
+pub fn force_deflection_panel(title: &str, cases: &[CharacteristicCase<'_>]) -> Panel {
+    let mut panel = Panel::new(
+        title,
+        Axis::log10("deflection z_a (µm)"),
+        Axis::log10("contact force F_k (kN)"),
+    )
+    .with_legend(LegendPosition::UpperLeft);
+    for (i, c) in cases.iter().enumerate() {
+        let color = SeriesColor::Palette(i);
+        let pts: Vec<(f64, f64)> = c
+            .report
+            .curve
+            .iter()
+            .map(|p| (p.deflection_m * UM, p.force_n / 1e3))
+            .collect();
+        panel = panel.with_series(Series::computed(c.label, pts).with_color(color));
+        let f = &c.report.stiffness_fit;
+        let (lo, hi) = deflection_range_m(c.report);
+        panel = panel.with_series(
+            Series::sampled(
+                format!("fit α = {:.3}", f.alpha),
+                lo * UM,
+                hi * UM,
+                40,
+                Scale::Log10,
+                |z_um| f.k * (z_um / UM).powf(f.alpha) / 1e3,
+            )
+            .with_color(color),
+        );
+        if let Some(p) = c.published {
+            panel = panel.with_series(
+                Series::sampled(
+                    format!("paper α = {:.3}", p.exponent),
+                    lo * UM,
+                    hi * UM,
+                    40,
+                    Scale::Log10,
+                    |z_um| (p.coefficient * (z_um / UM).powf(p.exponent) + p.offset) / 1e3,
+                )
+                .with_style(SeriesStyle::Dotted)
+                .with_color(color),
+            );
+        }
+    }
+    panel
+}
+
+/// Total damping against deflection (Fig. 6): computed C_t points, our fitted c z^n + b where it
+/// exists (solid) and the paper's Table 3 law (dotted).
+pub fn damping_panel(title: &str, cases: &[CharacteristicCase<'_>]) -> Panel {
+    let mut panel = Panel::new(
+        title,
+        Axis::log10("deflection z_a (µm)"),
+        Axis::log10("total damping C_t (N·s/m)"),
+    )
+    .with_legend(LegendPosition::OutsideRight);
+    for (i, c) in cases.iter().enumerate() {
+        let color = SeriesColor::Palette(i);
+        let pts: Vec<(f64, f64)> = c
+            .report
+            .curve
+            .iter()
+            .map(|p| (p.deflection_m * UM, p.damping_n_s_per_m))
+            .collect();
+        panel = panel.with_series(
+            Series::computed(format!("{} ({})", c.label, c.report.damping_model), pts)
+                .with_color(color),
+        );
+        let (lo, hi) = deflection_range_m(c.report);
+        if let Some(d) = &c.report.damping_fit {
+            panel = panel.with_series(
+                Series::sampled(
+                    format!("fit n = {:.3}", d.n),
+                    lo * UM,
+                    hi * UM,
+                    40,
+                    Scale::Log10,
+                    |z_um| d.c * (z_um / UM).powf(d.n) + d.b,
+                )
+                .with_color(color),
+            );
+        }
+        if let Some(p) = c.published {
+            panel = panel.with_series(
+                Series::sampled(
+                    format!("paper n = {:.3}", p.exponent),
+                    lo * UM,
+                    hi * UM,
+                    40,
+                    Scale::Log10,
+                    |z_um| p.coefficient * (z_um / UM).powf(p.exponent) + p.offset,
+                )
+                .with_style(SeriesStyle::Dotted)
+                .with_color(color),
+            );
+        }
+    }
+    panel
+}
+
+/// Natural frequency against initial displacement (Fig. 7): Eq. 36 as lines and the numerical
+/// backbone as points, one colour per case.
+pub fn backbone_panel(title: &str, cases: &[(&str, &BackboneReport)]) -> Panel {
+    let mut panel = Panel::new(
+        title,
+        Axis::linear("initial displacement Z0 (–)"),
+        Axis::linear("natural frequency Ω0 (–)"),
+    )
+    .with_legend(LegendPosition::LowerLeft);
+    for (i, (label, b)) in cases.iter().enumerate() {
+        let color = SeriesColor::Palette(i);
+        let mms: Vec<(f64, f64)> = b.points.iter().map(|p| (p.z0, p.omega0_mms)).collect();
+        panel = panel.with_series(Series::line(format!("{label}, Eq. 36"), mms).with_color(color));
+        let num: Vec<(f64, f64)> = b
+            .points
+            .iter()
+            .filter_map(|p| p.omega0_numerical.map(|w| (p.z0, w)))
+            .collect();
+        if !num.is_empty() {
+            panel = panel.with_series(
+                Series::points(format!("{label}, numerical"), num)
+                    .with_color(color)
+                    .with_symbol(crate::plot::Shape::Circle, false),
+            );
+        }
+    }
+    panel
+}
+
+/// The series of one sweep: the line through every point, and its symbols on at most about 30
+/// of them (a symbol per point of a 121-point sweep would bury the curve).
+pub fn sweep_series(
+    label: &str,
+    pts: Vec<(f64, f64)>,
+    up: bool,
+    color: SeriesColor,
+) -> Vec<Series> {
+    let stride = pts.len().div_ceil(30).max(1);
+    // offset the down sweep's symbols by half a stride so the two sets do not sit on each other
+    let start = if up { 0 } else { stride / 2 };
+    let thinned: Vec<(f64, f64)> = pts.iter().copied().skip(start).step_by(stride).collect();
+    let (style, symbols) = if up {
+        (SeriesStyle::Line, Series::sweep_up("", thinned))
+    } else {
+        (SeriesStyle::Dotted, Series::sweep_down("", thinned))
+    };
+    vec![
+        Series::new(label, pts, style).with_color(color),
+        symbols.with_style(SeriesStyle::Points).with_color(color),
+    ]
+}
+
+/// Frequency response (Figs. 9–11): per case the up sweep (solid, ▲) and the down sweep (dotted,
+/// ▽) of S1 against Ω, in one colour, with the jump points marked.
+pub fn frc_panel(title: &str, cases: &[(&str, &FrcReport)]) -> Panel {
+    let mut panel = Panel::new(
+        title,
+        Axis::linear("excitation frequency Ω (–)"),
+        Axis::linear("first-harmonic amplitude S1 (–)"),
+    )
+    .with_legend(LegendPosition::OutsideRight);
+    for (i, (label, r)) in cases.iter().enumerate() {
+        let color = SeriesColor::Palette(i);
+        let curve = |pts: &[wheelrail_dynamics::SweepPoint]| -> Vec<(f64, f64)> {
+            // a point without harmonics (contact loss) breaks the line
+            pts.iter()
+                .map(|p| (p.omega, p.s1.unwrap_or(f64::NAN)))
+                .collect()
+        };
+        panel = panel
+            .with_all_series(sweep_series(label, curve(&r.sweep.up), true, color))
+            .with_all_series(sweep_series("", curve(&r.sweep.down), false, color));
+        for j in &r.sweep.jumps {
+            use wheelrail_dynamics::{Direction, JumpKind};
+            let first = match (j.sweep, j.kind) {
+                (Direction::Up, JumpKind::Rise) => r.sweep.jump_up_omega,
+                (Direction::Down, JumpKind::Fall) => r.sweep.jump_down_omega,
+                _ => None,
+            };
+            if first.is_some_and(|w| (w - j.omega).abs() < 1e-12) {
+                let m = match j.kind {
+                    wheelrail_dynamics::JumpKind::Rise => Marker::jump_up(j.omega, j.s1_after),
+                    wheelrail_dynamics::JumpKind::Fall => Marker::jump_down(j.omega, j.s1_after),
+                };
+                // black, so all cases share one legend entry per kind
+                panel = panel.with_marker(m.with_color(SeriesColor::BLACK));
+            }
+        }
+        if r.contact_loss_points > 0 {
+            panel = panel.with_note(format!(
+                "{label}: {} points lost contact (1 + Z ≤ 0)",
+                r.contact_loss_points
+            ));
+        }
+    }
+    let black = SeriesColor::BLACK;
+    panel
+        .with_series(Series::sweep_up("sweep up", vec![]).with_color(black))
+        .with_series(Series::sweep_down("sweep down", vec![]).with_color(black))
+}
