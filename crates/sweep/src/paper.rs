@@ -295,12 +295,53 @@ fn dynamics(settings: ReproduceSettings) -> DynamicsSpec {
     d
 }
 
-/// Computes every table and figure of the paper (MODEL.md defaults as the base scenario).
+/// The static part of the reproduction: Fig. 4 and Tables 2–3 (no dynamics; milliseconds).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Tables {
+    /// Fig. 4: load sharing over roughness × speed at W_s.
+    pub fig4: Vec<LoadShareReport>,
+    /// Tables 2–3 cases with the `paper` damping model.
+    pub paper_damping: Vec<CharacterizeReport>,
+    /// Tables 2–3 cases with `solid-only` damping.
+    pub solid_only: Vec<CharacterizeReport>,
+}
+
+/// Computes Fig. 4 and the Tables 2–3 cases on `base`.
 ///
 /// # Errors
-/// The first failing computation.
-pub fn reproduce(settings: ReproduceSettings) -> Result<Reproduction, SweepError> {
-    let published = Published::load()?;
+/// The first failing solve or fit.
+pub fn tables(
+    settings: ReproduceSettings,
+    base: &Scenario,
+    published: &Published,
+) -> Result<Tables, SweepError> {
+    let speeds: Vec<f64> = if settings.quick {
+        vec![50.0, 100.0, 150.0, 200.0, 250.0, 300.0]
+    } else {
+        (0..=25).map(|i| 50.0 + 10.0 * f64::from(i)).collect()
+    };
+    let fig4 = load_share_grid(base, &PANEL_SIGMAS_UM, &speeds)?;
+    let table = |damping: DampingName| -> Result<Vec<CharacterizeReport>, SweepError> {
+        published
+            .cases
+            .iter()
+            .map(|c| {
+                let mut s = scenario_at(base, c.sigma_um, c.speed_kmh, MediumPreset::Water);
+                s.characteristic.damping = damping;
+                characterize(&s)
+            })
+            .collect()
+    };
+    Ok(Tables {
+        fig4,
+        paper_damping: table(DampingName::Paper)?,
+        solid_only: table(DampingName::SolidOnly)?,
+    })
+}
+
+/// The base scenario of the reproduction: MODEL.md §1 defaults, the reproduction's dynamics
+/// settings, and track B's damping-index range.
+pub fn base_scenario(settings: ReproduceSettings) -> Scenario {
     let mut base = Scenario {
         dynamics: dynamics(settings),
         ..Default::default()
@@ -309,26 +350,19 @@ pub fn reproduce(settings: ReproduceSettings) -> Result<Reproduction, SweepError
         base.characteristic.damping_n_min,
         base.characteristic.damping_n_max,
     ) = TRACK_B_DAMPING_N_RANGE;
-    let speeds: Vec<f64> = if settings.quick {
-        vec![50.0, 100.0, 150.0, 200.0, 250.0, 300.0]
-    } else {
-        (0..=25).map(|i| 50.0 + 10.0 * f64::from(i)).collect()
-    };
-    let fig4 = load_share_grid(&base, &PANEL_SIGMAS_UM, &speeds)?;
+    base
+}
 
-    let table = |damping: DampingName| -> Result<Vec<CharacterizeReport>, SweepError> {
-        published
-            .cases
-            .iter()
-            .map(|c| {
-                let mut s = scenario_at(&base, c.sigma_um, c.speed_kmh, MediumPreset::Water);
-                s.characteristic.damping = damping;
-                characterize(&s)
-            })
-            .collect()
-    };
-    let table_cases_paper = table(DampingName::Paper)?;
-    let table_cases_solid = table(DampingName::SolidOnly)?;
+/// Computes every table and figure of the paper (MODEL.md defaults as the base scenario).
+///
+/// # Errors
+/// The first failing computation.
+pub fn reproduce(settings: ReproduceSettings) -> Result<Reproduction, SweepError> {
+    let published = Published::load()?;
+    let base = base_scenario(settings);
+    let tables = tables(settings, &base, &published)?;
+    let (fig4, table_cases_paper, table_cases_solid) =
+        (tables.fig4, tables.paper_damping, tables.solid_only);
 
     // track-B runs for every (σ, speed, medium) the figures need, in parallel
     let mut keys: Vec<(f64, f64, MediumPreset)> = Vec::new();
