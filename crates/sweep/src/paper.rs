@@ -731,7 +731,7 @@ fn fig06(r: &Reproduction) -> Figure {
     let pb = cases(r, &r.table_cases_paper, true, false);
     let sa = cases(r, &r.table_cases_solid, false, false);
     let sb = cases(r, &r.table_cases_solid, true, false);
-    let note = "Eq. 16 as printed: ~4e12 N·s/m, falls then rises; no c z^n + b fits it";
+    let note = "Eq. 16 as printed: ~4e12 N·s/m, falls then rises along the curve";
     Figure::grid("Fig. 6 — total damping against deflection: computed (points), our fit (solid), the paper's Table 3 law (dotted)", 2, 2)
         .with_panel(damping_panel("(a) paper damping model, roughness, 200 km/h", &as_cases(&pa)).with_note(note))
         .with_panel(damping_panel("(b) paper damping model, speed, σ = 0.4 µm", &as_cases(&pb)).with_note(note))
@@ -1048,14 +1048,29 @@ pub fn findings(r: &Reproduction) -> Vec<Finding> {
             ),
         });
     }
-    let paper_model_fits = r
+    let paper_ns: Vec<String> = r
         .table_cases_paper
         .iter()
-        .filter(|c| c.damping_fit.is_some())
-        .count();
-    out.push(Finding { item: "Table 3", claim: "Eqs. 14–17 give a damping curve that c z^n + b summarises (Fig. 6)".into(), track: "wheelrail (paper damping)",
-        verdict: verdict(paper_model_fits == r.table_cases_paper.len()),
-        detail: format!("{paper_model_fits} of {} cases fit; the printed liquid term (3/5)(A_n − A_a)³/A_a · μ0/(πh³) is ~1e12 N·s/m with A_n = 0.01 m², six orders above Table 3, and falls then rises along the curve", r.table_cases_paper.len()) });
+        .map(|c| {
+            c.damping_fit
+                .as_ref()
+                .map_or_else(|| "–".to_owned(), |d| format!("{:.2}", d.n))
+        })
+        .collect();
+    out.push(Finding {
+        item: "Table 3",
+        claim: "Eqs. 14–17 give a falling damping law (n < 0, b < 0) of order 1e5–1e6 N·s/m".into(),
+        track: "wheelrail (paper damping)",
+        verdict: Verdict::DiffersFromPaper,
+        detail: format!(
+            "the printed liquid term (3/5)(A_n − A_a)³/A_a · μ0/(πh³) is ~1e12 N·s/m with A_n = \
+             0.01 m², six orders above Table 3, and falls then rises along the curve; fitted n \
+             with n ∈ [{}, {}]: {}",
+            TRACK_B_DAMPING_N_RANGE.0,
+            TRACK_B_DAMPING_N_RANGE.1,
+            paper_ns.join(", ")
+        ),
+    });
 
     // Fig. 7
     let at = |b: &BackboneReport, z0: f64| {
@@ -1256,14 +1271,15 @@ pub fn findings(r: &Reproduction) -> Vec<Finding> {
             .iter()
             .map(|c| (c.excitation_ratio, peak_s1(c)))
             .collect();
-        let bistable_above = big
+        // the transition: no large cycle below F_n = 1.06, S1 > 0.6 from 1.06 on
+        let transition = big
             .iter()
-            .all(|&(f, p)| if f >= 1.06 { p > 0.6 } else { true });
+            .all(|&(f, p)| if f >= 1.06 { p > 0.6 } else { p <= 0.6 });
         out.push(Finding {
             item: "Fig. 10",
-            claim: "σ = 0.5 µm: for F_n ≥ 1.06 a large limit cycle with S1 > 0.6 appears".into(),
+            claim: "σ = 0.5 µm turns bistable at F_n = 1.06: a large limit cycle S1 > 0.6 from there on, none below".into(),
             track: t,
-            verdict: verdict(bistable_above),
+            verdict: verdict(transition),
             detail: format!(
                 "largest S1 by F_n: {}",
                 big.iter()
@@ -1288,7 +1304,15 @@ pub fn findings(r: &Reproduction) -> Vec<Finding> {
                 claim: "the resonance peak is largest for water, then leaf juice, then oil".into(),
                 track: t,
                 verdict: Verdict::NotComparable,
-                detail: "the paper publishes damping laws for water only".into(),
+                detail: match track {
+                    Track::A => "the paper publishes damping laws for water only",
+                    Track::B => {
+                        "leaf juice and oil keep a full film over the whole load window at 200 \
+                         km/h: Eq. 16 is infinite (A_a = 0) and the solid damping is zero, so no \
+                         damping law exists"
+                    }
+                }
+                .into(),
             });
             continue;
         }
@@ -1606,14 +1630,13 @@ pub fn report_markdown(
             c.n,
             d.map_or("–".to_owned(), |d| format!("{:.3e}", d.b)),
             c.b,
-            if p.damping_fit.is_some() {
-                "fitted"
-            } else {
-                "not fitted (minimum on a bound of n)"
-            }
+            p.damping_fit.as_ref().map_or_else(
+                || "not fitted (minimum on a bound of n)".to_owned(),
+                |d| format!("c = {:.3e}, n = {:.3}, b = {:.3e}", d.c, d.n, d.b)
+            )
         ));
     }
-    m.push_str("\n\"ours\" is the `solid-only` model C_t = η_c (m K_a)^{1/2}: it rises with deflection (n > 0, b > 0), where the paper's law falls (n < 0, b < 0). The `paper` model, Eqs. 14–17 as printed, is dominated by the liquid term (3/5)(A_n − A_a)³/A_a · μ0/(πh³) ≈ 4e12 N·s/m with A_n = 0.01 m², six orders above anything Table 3 implies, and its curve falls then rises, which no c z^n + b with n ∈ [−3, 3] follows (MODEL.md §4.2). The paper's damping cannot be reproduced from its printed equations and inputs.\n");
+    m.push_str("\n\"ours\" is the `solid-only` model C_t = η_c (m K_a)^{1/2}: it rises with deflection (n > 0, b > 0), where the paper's law falls (n < 0, b < 0). The `paper` model, Eqs. 14–17 as printed, is dominated by the liquid term (3/5)(A_n − A_a)³/A_a · μ0/(πh³) ≈ 4e12 N·s/m with A_n = 0.01 m², six orders above anything Table 3 implies, and its curve falls then rises, which no c z^n + b with n ∈ [−3, 3] (MODEL.md §4.3) follows. The reproduction widens that range to [−8, 8], because MODEL.md's range excludes the solid-only law at σ = 0.2 µm, which wants n ≈ 3.9–5.3; the last column shows what the wider range finds for the printed model. The paper's damping cannot be reproduced from its printed equations and inputs.\n");
     m.push_str("\n## Fig. 5 and Fig. 6\n\n`fig05_force_deflection.svg`: computed points and our fit (track B) with the paper's Table 2 law dotted over the same deflections. `fig06_damping.svg`: (a, b) the printed damping model with the Table 3 law dotted, (c, d) the solid-only model and its fit.\n");
     m.push_str("\n## Fig. 7 — natural frequency (`fig07_natural_frequency.svg`)\n\nEq. 36 (lines) and the numerical backbone of Eq. 23 (circles) over Z0 ∈ [−0.5, 0.5]. Eq. 36 is exact through Z0³; its error grows like Z0⁴ (the dynamics crate's tests measure the slope), and it departs visibly beyond |Z0| ≈ 0.2. The paper's two readings of the media (MODEL.md §7.7): §4.1 says water varies most, the conclusions say oil; Table 2 gives α = 4.076 for water where §4.1 gives 3.796 — panel (b) draws both.\n");
     m.push_str("\n## Fig. 8 — spectra (`fig08_spectra.svg`)\n\nσ/R = 9.3e-7 at 200 km/h (the paper's U = 5.7e-13; ours 5.88e-13) and 250 km/h (7.1e-13; ours 7.35e-13), Ω = 0.88, from rest.\n");

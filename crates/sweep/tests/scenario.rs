@@ -97,3 +97,18 @@ fn missing_file_is_a_read_error() {
     assert!(matches!(e, ScenarioFileError::Read { .. }));
     assert!(e.to_string().starts_with("/nonexistent/wheelrail.toml: "));
 }
+
+#[test]
+fn every_scenario_file_of_the_repository_is_valid() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    let mut count = 0;
+    for entry in std::fs::read_dir(&dir).expect("the scenarios folder exists") {
+        let path = entry.expect("a directory entry").path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let s = Scenario::load(&path).unwrap_or_else(|e| panic!("{e}"));
+            assert!(!s.expand().expect("a valid grid").is_empty());
+            count += 1;
+        }
+    }
+    assert!(count >= 5, "found {count} scenario files");
+}
