@@ -14,7 +14,7 @@ use crate::output::Failure;
 pub struct RunArgs {
     /// The scenario file (TOML; every key optional, MODEL.md §1 defaults; see docs/usage.md).
     scenario: PathBuf,
-    /// Output directory [default: `out/<scenario file stem>`].
+    /// Output directory (default: out/ and the scenario file stem).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// No progress bar.
