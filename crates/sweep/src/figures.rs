@@ -6,8 +6,8 @@ use crate::plot::{Axis, LegendPosition, Marker, Panel, Scale, Series, SeriesColo
 use crate::report::CharacterizeReport;
 use crate::response::{BackboneReport, FrcReport};
 
-/// A published law to draw beside ours (the paper's Tables 2–3), as (coefficient, exponent,
-/// offset): y = coefficient · z^exponent + offset.
+/// A law y = coefficient · z^exponent + offset (z in m): the paper's published laws (Tables 2–3)
+/// drawn beside ours, and our fitted ones.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PublishedLaw {
     /// Coefficient.
@@ -37,106 +37,113 @@ fn deflection_range_m(report: &CharacterizeReport) -> (f64, f64) {
     (first, last)
 }
 
-/// Force against deflection (Fig. 5): computed points, our fitted k z^α (solid), and the paper's
-/// published law (dotted) over the same deflections.
-pub fn force_deflection_panel(title: &str, cases: &[CharacteristicCase<'_>]) -> Panel {
-    let mut panel = Panel::new(
-        title,
-        Axis::log10("deflection z_a (µm)"),
-        Axis::log10("contact force F_k (kN)"),
-    )
-    .with_legend(LegendPosition::UpperLeft);
+/// The y quantity of a characteristic panel: its axis, the factor from SI to the axis unit, and
+/// the symbol of its law's exponent.
+struct Quantity {
+    axis: Axis,
+    scale: f64,
+    symbol: &'static str,
+}
+
+impl Quantity {
+    /// A law y = coefficient · z^exponent + offset (z in m) sampled over [lo, hi] for the axis.
+    fn law(&self, label: &str, p: PublishedLaw, lo_m: f64, hi_m: f64) -> Series {
+        let scale = self.scale;
+        Series::sampled(
+            format!("{label} {} = {:.3}", self.symbol, p.exponent),
+            lo_m * UM,
+            hi_m * UM,
+            40,
+            Scale::Log10,
+            move |z_um| (p.coefficient * (z_um / UM).powf(p.exponent) + p.offset) * scale,
+        )
+    }
+}
+
+/// One quantity of the characteristic curve against deflection on log–log axes: the computed
+/// points, our fitted law (solid) and the paper's law (dotted), one colour per case.
+fn characteristic_panel(
+    title: &str,
+    q: Quantity,
+    cases: &[CharacteristicCase<'_>],
+    value: impl Fn(&crate::report::CurvePointReport) -> f64,
+    label: impl Fn(&CharacteristicCase<'_>) -> String,
+    fit: impl Fn(&CharacterizeReport) -> Option<PublishedLaw>,
+) -> Panel {
+    let mut panel = Panel::new(title, Axis::log10("deflection z_a (µm)"), q.axis.clone());
     for (i, c) in cases.iter().enumerate() {
         let color = SeriesColor::Palette(i);
-        let pts: Vec<(f64, f64)> = c
+        let pts = c
             .report
             .curve
             .iter()
-            .map(|p| (p.deflection_m * UM, p.force_n / 1e3))
+            .map(|p| (p.deflection_m * UM, value(p) * q.scale))
             .collect();
-        panel = panel.with_series(Series::computed(c.label, pts).with_color(color));
-        let f = &c.report.stiffness_fit;
+        panel = panel.with_series(Series::computed(label(c), pts).with_color(color));
         let (lo, hi) = deflection_range_m(c.report);
-        panel = panel.with_series(
-            Series::sampled(
-                format!("fit α = {:.3}", f.alpha),
-                lo * UM,
-                hi * UM,
-                40,
-                Scale::Log10,
-                |z_um| f.k * (z_um / UM).powf(f.alpha) / 1e3,
-            )
-            .with_color(color),
-        );
+        if let Some(law) = fit(c.report) {
+            panel = panel.with_series(q.law("fit", law, lo, hi).with_color(color));
+        }
         if let Some(p) = c.published {
             panel = panel.with_series(
-                Series::sampled(
-                    format!("paper α = {:.3}", p.exponent),
-                    lo * UM,
-                    hi * UM,
-                    40,
-                    Scale::Log10,
-                    |z_um| (p.coefficient * (z_um / UM).powf(p.exponent) + p.offset) / 1e3,
-                )
-                .with_style(SeriesStyle::Dotted)
-                .with_color(color),
+                q.law("paper", p, lo, hi)
+                    .with_style(SeriesStyle::Dotted)
+                    .with_color(color),
             );
         }
     }
     panel
 }
 
+/// Force against deflection (Fig. 5): computed points, our fitted k z^α (solid), and the paper's
+/// published law (dotted) over the same deflections.
+pub fn force_deflection_panel(title: &str, cases: &[CharacteristicCase<'_>]) -> Panel {
+    let q = Quantity {
+        axis: Axis::log10("contact force F_k (kN)"),
+        scale: 1e-3,
+        symbol: "α",
+    };
+    characteristic_panel(
+        title,
+        q,
+        cases,
+        |p| p.force_n,
+        |c| c.label.to_owned(),
+        |r| {
+            let f = &r.stiffness_fit;
+            Some(PublishedLaw {
+                coefficient: f.k,
+                exponent: f.alpha,
+                offset: 0.0,
+            })
+        },
+    )
+    .with_legend(LegendPosition::UpperLeft)
+}
+
 /// Total damping against deflection (Fig. 6): computed C_t points, our fitted c z^n + b where it
 /// exists (solid) and the paper's Table 3 law (dotted).
 pub fn damping_panel(title: &str, cases: &[CharacteristicCase<'_>]) -> Panel {
-    let mut panel = Panel::new(
+    let q = Quantity {
+        axis: Axis::log10("total damping C_t (N·s/m)"),
+        scale: 1.0,
+        symbol: "n",
+    };
+    characteristic_panel(
         title,
-        Axis::log10("deflection z_a (µm)"),
-        Axis::log10("total damping C_t (N·s/m)"),
+        q,
+        cases,
+        |p| p.damping_n_s_per_m,
+        |c| format!("{} ({})", c.label, c.report.damping_model),
+        |r| {
+            r.damping_fit.as_ref().map(|d| PublishedLaw {
+                coefficient: d.c,
+                exponent: d.n,
+                offset: d.b,
+            })
+        },
     )
-    .with_legend(LegendPosition::OutsideRight);
-    for (i, c) in cases.iter().enumerate() {
-        let color = SeriesColor::Palette(i);
-        let pts: Vec<(f64, f64)> = c
-            .report
-            .curve
-            .iter()
-            .map(|p| (p.deflection_m * UM, p.damping_n_s_per_m))
-            .collect();
-        panel = panel.with_series(
-            Series::computed(format!("{} ({})", c.label, c.report.damping_model), pts)
-                .with_color(color),
-        );
-        let (lo, hi) = deflection_range_m(c.report);
-        if let Some(d) = &c.report.damping_fit {
-            panel = panel.with_series(
-                Series::sampled(
-                    format!("fit n = {:.3}", d.n),
-                    lo * UM,
-                    hi * UM,
-                    40,
-                    Scale::Log10,
-                    |z_um| d.c * (z_um / UM).powf(d.n) + d.b,
-                )
-                .with_color(color),
-            );
-        }
-        if let Some(p) = c.published {
-            panel = panel.with_series(
-                Series::sampled(
-                    format!("paper n = {:.3}", p.exponent),
-                    lo * UM,
-                    hi * UM,
-                    40,
-                    Scale::Log10,
-                    |z_um| p.coefficient * (z_um / UM).powf(p.exponent) + p.offset,
-                )
-                .with_style(SeriesStyle::Dotted)
-                .with_color(color),
-            );
-        }
-    }
-    panel
+    .with_legend(LegendPosition::OutsideRight)
 }
 
 /// Natural frequency against initial displacement (Fig. 7): Eq. 36 as lines and the numerical
