@@ -48,6 +48,28 @@ pub enum DynamicsError {
         /// Minimum number of samples needed.
         min: usize,
     },
+    /// Harmonic balance or its continuation could not proceed (Newton failure, step below its floor,
+    /// point cap, undefined start, no fold or cusp); carries the last good point when there is one.
+    #[error(
+        "harmonic balance: {reason:?} at omega = {omega}, force = {force} ({iterations} Newton \
+         iterations, residual {residual:e}, step {step:e})"
+    )]
+    HarmonicBalance {
+        /// What went wrong.
+        reason: crate::hb::HbFailure,
+        /// `Ω` where it happened (of the last good point when there is one).
+        omega: f64,
+        /// The forcing amplitude there.
+        force: f64,
+        /// Newton iterations of the failed solve.
+        iterations: u32,
+        /// Its last residual (`max |R_i|`; infinite when never evaluated).
+        residual: f64,
+        /// The continuation step at the failure (0 for a stand-alone solve).
+        step: f64,
+        /// The last point computed successfully (`None` when the failure is at the start).
+        last_good: Option<Box<crate::hb::HbPoint>>,
+    },
 }
 
 /// Shorthand for results of this crate.

@@ -140,6 +140,7 @@ mod backbone;
 mod error;
 mod fastmath;
 mod harmonics;
+mod hb;
 mod integrate;
 mod model;
 mod steady;
@@ -151,6 +152,11 @@ pub use backbone::{
 };
 pub use error::{DynamicsError, Result};
 pub use harmonics::{Harmonics, Spectrum, spectrum};
+pub use hb::{
+    BranchEnd, Cusp, CuspDiagnostics, CuspSettings, Fold, FoldCurve, FoldCurveEnd, FoldCurvePoint,
+    FoldKind, HbBranch, HbDiagnostics, HbFailure, HbPoint, HbSettings, SecondDerivatives,
+    hb_branch, hb_cusp, hb_solutions_at, hb_solve,
+};
 pub use integrate::{FailureReason, Integrator, State, Stop};
 pub use model::{
     FullModel, ModelKind, Oscillator, PowerLawModel, PowerLawParams, Regime, TaylorModel,
