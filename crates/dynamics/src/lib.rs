@@ -153,9 +153,9 @@ pub use backbone::{
 pub use error::{DynamicsError, Result};
 pub use harmonics::{Harmonics, Spectrum, spectrum};
 pub use hb::{
-    BranchEnd, Cusp, CuspDiagnostics, CuspSettings, Fold, FoldCurve, FoldCurveEnd, FoldCurvePoint,
-    FoldKind, HbBranch, HbDiagnostics, HbFailure, HbPoint, HbSettings, SecondDerivatives,
-    hb_branch, hb_cusp, hb_solutions_at, hb_solve,
+    BranchEnd, BranchSegment, Cusp, CuspDiagnostics, CuspSettings, Fold, FoldCurve, FoldCurveEnd,
+    FoldCurvePoint, FoldKind, HbBranch, HbDiagnostics, HbFailure, HbPoint, HbSettings,
+    SecondDerivatives, hb_branch, hb_cusp, hb_solutions_at, hb_solve,
 };
 pub use integrate::{FailureReason, Integrator, State, Stop};
 pub use model::{

@@ -10,7 +10,10 @@ use super::floquet::{Floquet, FloquetResult};
 use super::fold::locate_folds;
 use super::newton::{Constraint, Newton, NewtonControl, NewtonFailure, NewtonReport};
 use super::system::HbSystem;
-use super::{BranchEnd, FoldKind, HbBranch, HbDiagnostics, HbFailure, HbPoint, HbSettings};
+use super::{
+    BranchEnd, BranchSegment, FoldKind, HbBranch, HbDiagnostics, HbFailure, HbPoint, HbSettings,
+};
+use crate::sweep::Direction;
 
 /// Force stages tried, in turn, when Newton from the linear solution fails at the start.
 const FORCE_RAMPS: [u32; 3] = [4, 16, 64];
@@ -370,8 +373,8 @@ pub fn hb_solve<M: Oscillator>(
         .map_err(|(f, rep)| ctx.failure(f, omega, rep, 0.0, None))
 }
 
-/// Every solution of `branch` at `Ω`: each segment of the branch whose ends bracket `Ω` gives a
-/// guess (linear interpolation of its end points) for [`hb_solve`]; solutions closer than 1e-8 (in
+/// Every solution of `branch` at `Ω`: each pair of neighbouring points (within a segment) whose
+/// frequencies bracket `Ω` gives a guess (linear interpolation of its end points) for [`hb_solve`]; solutions closer than 1e-8 (in
 /// the scaled metric) to one already found are dropped. Sorted by increasing `S1`. Use it to put
 /// harmonic-balance points on a sweep's frequency grid.
 ///
@@ -390,7 +393,11 @@ pub fn hb_solutions_at<M: Oscillator>(
     let mut ctx = Context::new(model, force, settings);
     let n = ctx.n;
     let mut found: Vec<HbPoint> = Vec::new();
-    for pair in branch.points.windows(2) {
+    let pairs = branch
+        .segments
+        .iter()
+        .flat_map(|seg| branch.points[seg.start..seg.start + seg.len].windows(2));
+    for pair in pairs {
         let (a, b) = (&pair[0], &pair[1]);
         if a.coefficients.len() != n || b.coefficients.len() != n {
             return Err(DynamicsError::InvalidInput {
@@ -445,6 +452,7 @@ pub(crate) struct Trace {
     /// `i` such that `dΩ/ds` changes sign between points `i` and `i + 1`.
     pub(crate) brackets: Vec<usize>,
     pub(crate) end: BranchEnd,
+    pub(crate) direction: Direction,
     pub(crate) rejected: u32,
     pub(crate) stages: u32,
     pub(crate) step_range: (f64, f64),
@@ -472,8 +480,35 @@ pub fn hb_branch<M: SecondDerivatives>(
 ) -> Result<HbBranch> {
     check(force, settings)?;
     let mut ctx = Context::new(model, force, settings);
-    let trace = trace(&mut ctx)?;
-    let folds = locate_folds(&mut ctx, &trace);
+    let first = trace(&mut ctx, Direction::Up)?;
+    let mut traces = vec![first];
+    if matches!(traces[0].end, BranchEnd::ContactLoss { .. }) {
+        // The curve beyond the contact-loss region: a second segment from omega_max.
+        traces.push(trace(&mut ctx, Direction::Down)?);
+    }
+    let mut points = Vec::new();
+    let mut folds = Vec::new();
+    let mut segments = Vec::new();
+    let (mut rejected, mut step_range) = (0, (f64::INFINITY, 0.0_f64));
+    for tr in &traces {
+        let offset = points.len();
+        for mut f in locate_folds(&mut ctx, tr) {
+            f.after_point += offset;
+            folds.push(f);
+        }
+        segments.push(BranchSegment {
+            start: offset,
+            len: tr.points.len(),
+            direction: tr.direction,
+            end: tr.end,
+        });
+        rejected += tr.rejected;
+        step_range = (
+            step_range.0.min(tr.step_range.0),
+            step_range.1.max(tr.step_range.1),
+        );
+        points.extend(tr.points.iter().cloned());
+    }
     let jump_up_omega = folds
         .iter()
         .filter(|f| f.kind == FoldKind::JumpUp)
@@ -484,33 +519,32 @@ pub fn hb_branch<M: SecondDerivatives>(
         .filter(|f| f.kind == FoldKind::JumpDown)
         .map(|f| f.omega)
         .reduce(f64::max);
-    let max_residual = trace
-        .points
-        .iter()
-        .map(|p| p.residual)
-        .fold(0.0_f64, f64::max);
+    let max_residual = points.iter().map(|p| p.residual).fold(0.0_f64, f64::max);
     let diagnostics = HbDiagnostics {
         harmonics: settings.harmonics,
         time_samples: settings.samples() as u32,
         floquet_steps: settings.floquet_steps,
         amplitude_scale: ctx.amplitude_scale,
-        points: trace.points.len() as u32,
-        rejected_steps: trace.rejected,
+        points: points.len() as u32,
+        rejected_steps: rejected,
         newton_iterations: ctx.iterations,
-        start_force_stages: trace.stages,
+        start_force_stages: traces[0].stages,
         max_residual,
-        step_range: trace.step_range,
+        step_range,
         max_liouville_defect: ctx.liouville_defect,
-        end: trace.end,
     };
     Ok(HbBranch {
-        points: trace.points,
+        points,
+        segments,
         folds,
         jump_up_omega,
         jump_down_omega,
         diagnostics,
     })
 }
+
+/// An accepted step not yet added to the branch: `u`, tangent, Newton report, Floquet result.
+type Candidate = (Vec<f64>, Vec<f64>, NewtonReport, FloquetResult);
 
 /// Why a continuation step was rejected.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -527,26 +561,32 @@ fn no_report() -> NewtonReport {
     }
 }
 
-fn trace<M: Oscillator>(ctx: &mut Context<'_, M>) -> Result<Trace> {
+/// Traces one segment from `omega_min` (`direction` Up, towards increasing `Ω`) or from `omega_max`
+/// (Down).
+fn trace<M: Oscillator>(ctx: &mut Context<'_, M>, direction: Direction) -> Result<Trace> {
     let s = ctx.settings;
     let n = ctx.n;
     let dim = n + 1;
-    let (mut u, stages) = ctx.start_at(s.omega_min)?;
-    // Tangent at the start, oriented to increasing Ω: border row e_Ω.
+    let (omega_start, sign) = match direction {
+        Direction::Up => (s.omega_min, 1.0),
+        Direction::Down => (s.omega_max, -1.0),
+    };
+    let (mut u, stages) = ctx.start_at(omega_start)?;
+    // Tangent at the start, oriented into the window: border row ±e_Ω.
     let mut row = vec![0.0; dim];
-    row[n] = 1.0 / ctx.window;
+    row[n] = sign / ctx.window;
     let mut z = vec![0.0; dim];
     let mut t = vec![0.0; dim];
     ctx.newton
         .tangent_at(&mut ctx.sys, &u, &row, &mut z)
-        .map_err(|f| ctx.failure(f, s.omega_min, no_report(), 0.0, None))?;
+        .map_err(|f| ctx.failure(f, omega_start, no_report(), 0.0, None))?;
     if !scaled_unit(&z, &ctx.scales, &mut t) {
         t.fill(0.0);
-        t[n] = 1.0;
+        t[n] = sign;
     }
     let fl = ctx
         .contact_floquet_at(&u)
-        .map_err(|e| ctx.failure(NewtonFailure::Eval(e), s.omega_min, no_report(), 0.0, None))?;
+        .map_err(|e| ctx.failure(NewtonFailure::Eval(e), omega_start, no_report(), 0.0, None))?;
     let first = ctx.make_point(&u, &fl, t[n], 0.0, ctx.iterations);
     let mut trace = Trace {
         points: vec![first],
@@ -554,6 +594,7 @@ fn trace<M: Oscillator>(ctx: &mut Context<'_, M>) -> Result<Trace> {
         ts: t.clone(),
         brackets: Vec::new(),
         end: BranchEnd::OmegaMax,
+        direction,
         rejected: 0,
         stages,
         step_range: (f64::INFINITY, 0.0),
@@ -564,8 +605,10 @@ fn trace<M: Oscillator>(ctx: &mut Context<'_, M>) -> Result<Trace> {
     let mut stepper = Stepper::new(dim);
     let mut un = vec![0.0; dim];
     let mut tn = vec![0.0; dim];
-    // Whether a rejection since the last accepted point met the contact-loss boundary.
-    let mut boundary = false;
+    // After a step met the contact-loss boundary: bisection on the step length from the last point,
+    // `(valid, invalid, best valid candidate)`, so the branch ends within `step_min` of the boundary
+    // with a single extra point.
+    let mut bisect: Option<(f64, f64, Option<Candidate>)> = None;
     loop {
         if trace.points.len() >= s.max_points as usize {
             let last = trace.points.last().expect("the branch has its start point");
@@ -579,13 +622,14 @@ fn trace<M: Oscillator>(ctx: &mut Context<'_, M>) -> Result<Trace> {
                 last_good: Some(Box::new(last.clone())),
             });
         }
-        let control = ctx.corrector(ds);
+        let ds_try = bisect.as_ref().map_or(ds, |(lo, hi, _)| 0.5 * (lo + hi));
+        let control = ctx.corrector(ds_try);
         let result = stepper.step(
             &mut ctx.newton,
             &mut ctx.sys,
             &u,
             &t,
-            ds,
+            ds_try,
             &ctx.scales,
             control,
             cos_turn,
@@ -607,31 +651,67 @@ fn trace<M: Oscillator>(ctx: &mut Context<'_, M>) -> Result<Trace> {
                 ))),
             },
         };
+        let omega_try = un[n];
+        let inside = omega_try <= s.omega_max && omega_try >= s.omega_min;
+        match (&outcome, bisect.as_mut()) {
+            (Ok((rep, fl)), Some((lo, hi, best))) if inside => {
+                *lo = ds_try;
+                *best = Some((un.clone(), tn.clone(), *rep, *fl));
+                if *hi - *lo >= s.step_min {
+                    continue;
+                }
+            }
+            (Err(_), Some((lo, hi, _))) => {
+                trace.rejected += 1;
+                *hi = ds_try;
+                if *hi - *lo >= s.step_min {
+                    continue;
+                }
+            }
+            _ => {}
+        }
+        if let Some((_, hi, best)) = bisect.take() {
+            if outcome.is_err() || hi - ds_try < s.step_min {
+                // The boundary is located: the best valid candidate is the last point.
+                if let Some((ub, tb, rep_b, fl_b)) = best {
+                    if (t[n] > 0.0) != (tb[n] > 0.0) {
+                        trace.brackets.push(trace.points.len() - 1);
+                    }
+                    let len = scaled_distance(&ub, &u, &ctx.scales);
+                    let p = ctx.make_point(&ub, &fl_b, tb[n], arclength + len, rep_b.iterations);
+                    trace.points.push(p);
+                    trace.us.extend_from_slice(&ub);
+                    trace.ts.extend_from_slice(&tb);
+                }
+                let last = trace.points.last().expect("the branch has its start point");
+                trace.end = BranchEnd::ContactLoss {
+                    omega: last.omega,
+                    z_min: last.z_min,
+                };
+                return Ok(trace);
+            }
+        }
         let (rep, fl) = match outcome {
             Ok(x) => x,
             Err(why) => {
                 trace.rejected += 1;
-                ds *= 0.5;
                 // At the contact-loss boundary: the Taylor model is undefined beyond it; the full
                 // model's residual is not differentiable there (see the crate documentation).
-                let last = trace.points.last().expect("the branch has its start point");
-                boundary |= matches!(
+                let boundary = matches!(
                     why,
                     Rejection::Undefined
                         | Rejection::Step(StepRejection::Newton(
                             NewtonFailure::Eval(EvalFailure::Undefined { .. }),
                             _
                         ))
-                ) || ctx.sys.s.separated
-                    || last.contact_loss;
+                ) || ctx.sys.s.separated;
+                if boundary {
+                    bisect = Some((0.0, ds_try, None));
+                    continue;
+                }
+                ds *= 0.5;
                 if ds < s.step_min {
-                    if boundary {
-                        trace.end = BranchEnd::ContactLoss {
-                            omega: last.omega,
-                            z_min: last.z_min,
-                        };
-                        return Ok(trace);
-                    }
+                    let last = trace.points.last().expect("the branch has its start point");
                     let (iterations, residual) = match why {
                         Rejection::Step(StepRejection::Newton(_, r)) => (r.iterations, r.residual),
                         _ => (0, 0.0),
@@ -697,14 +777,13 @@ fn trace<M: Oscillator>(ctx: &mut Context<'_, M>) -> Result<Trace> {
             trace.points.push(p);
             trace.us.extend_from_slice(&ub);
             trace.ts.extend_from_slice(&tb);
-            trace.end = if bound > 0.5 * (s.omega_min + s.omega_max) {
+            trace.end = if omega > s.omega_max {
                 BranchEnd::OmegaMax
             } else {
                 BranchEnd::OmegaMin
             };
             return Ok(trace);
         }
-        boundary = false;
         arclength += scaled_distance(&un, &u, &ctx.scales);
         trace.step_range = (trace.step_range.0.min(ds), trace.step_range.1.max(ds));
         if (t[n] > 0.0) != (tn[n] > 0.0) {

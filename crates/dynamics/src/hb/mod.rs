@@ -321,7 +321,7 @@ pub struct HbPoint {
     /// `dΩ/ds`, the `Ω` component of the unit tangent in the scaled metric (its sign changes at a
     /// fold).
     pub d_omega_ds: f64,
-    /// Scaled arclength from the start of the branch.
+    /// Scaled arclength from the start of its segment.
     pub arclength: f64,
     /// Newton iterations spent on this point.
     pub newton_iterations: u32,
@@ -367,7 +367,8 @@ pub struct Fold {
     pub sweep: Direction,
     /// What `S1` does when that sweep leaves the fold (`None` when neither piece is stable).
     pub jump: Option<JumpKind>,
-    /// The fold lies between `points[after_point]` and `points[after_point + 1]` of the branch.
+    /// The fold lies between `points[after_point]` and `points[after_point + 1]` of the branch (of
+    /// the same segment).
     pub after_point: usize,
     /// Whether Newton on the fold-extended system converged (otherwise `omega` is the extremum of
     /// the quadratic through the two bracketing points, and `s0`, `s1`, `s2` those of the nearer).
@@ -391,7 +392,8 @@ pub struct Fold {
 pub enum BranchEnd {
     /// It reached `omega_max` (the last point is there).
     OmegaMax,
-    /// It came back to `omega_min` (the last point is there).
+    /// It reached `omega_min` (the last point is there): a segment traced from `omega_max`, or one
+    /// that turned back.
     OmegaMin,
     /// The branch met the contact-loss boundary and stops at its last point, within `step_min` (in
     /// the scaled metric) of where continuation failed: for the Taylor model the next solution
@@ -431,15 +433,33 @@ pub struct HbDiagnostics {
     pub step_range: (f64, f64),
     /// Largest `|det Φ_RK4 / det Φ_exact − 1|` of the monodromy matrices (their RK4 error).
     pub max_liouville_defect: f64,
-    /// Why the branch ended.
+}
+
+/// A contiguous piece of a branch: `points[start .. start + len]`.
+///
+/// The branch is traced from `omega_min`; when that segment ends at the contact-loss boundary, the
+/// rest of the curve (beyond the region of contact loss) is traced as a second segment from
+/// `omega_max` towards decreasing `Ω`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BranchSegment {
+    /// Index of its first point in [`HbBranch::points`].
+    pub start: usize,
+    /// Number of points.
+    pub len: usize,
+    /// `Up`: traced from `omega_min` (initially increasing `Ω`); `Down`: from `omega_max`.
+    pub direction: Direction,
+    /// Why it ended.
     pub end: BranchEnd,
 }
 
 /// A branch of periodic solutions traced in `Ω` with its folds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct HbBranch {
-    /// The points in order of arclength, from `omega_min`.
+    /// The points, segment after segment, each segment in order of its arclength.
     pub points: Vec<HbPoint>,
+    /// The contiguous segments of `points` (one, or two when the curve is interrupted by contact
+    /// loss); draw each as its own line.
+    pub segments: Vec<BranchSegment>,
     /// The folds, in order of arclength.
     pub folds: Vec<Fold>,
     /// The lowest fold of kind [`FoldKind::JumpUp`] (where the up sweep jumps up).

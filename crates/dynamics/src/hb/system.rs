@@ -204,3 +204,96 @@ impl<M: SecondDerivatives> System for FoldSystem<'_, M> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{FullModel, PowerLawParams, TaylorModel};
+    use faer::Mat;
+
+    /// The analytic Jacobian of `sys` against central differences (a check of the derivation only:
+    /// the solvers never use differences). Returns the largest error relative to the largest entry.
+    fn jacobian_error<S: System>(sys: &mut S, u: &[f64]) -> f64 {
+        let m = sys.equations();
+        let dim = m + 1;
+        let mut jac = Mat::<f64>::zeros(m, dim);
+        let mut res = vec![0.0; m];
+        sys.eval(u, &mut res, jac.as_mut()).unwrap();
+        let mut scratch = Mat::<f64>::zeros(m, dim);
+        let (mut rp, mut rm) = (vec![0.0; m], vec![0.0; m]);
+        let mut worst: f64 = 0.0;
+        let mut biggest: f64 = 0.0;
+        for j in 0..dim {
+            let h = 1e-6 * (1.0 + u[j].abs());
+            let mut up = u.to_vec();
+            up[j] += h;
+            sys.eval(&up, &mut rp, scratch.as_mut()).unwrap();
+            let mut um = u.to_vec();
+            um[j] -= h;
+            sys.eval(&um, &mut rm, scratch.as_mut()).unwrap();
+            for i in 0..m {
+                let fd = (rp[i] - rm[i]) / (2.0 * h);
+                worst = worst.max((fd - jac[(i, j)]).abs());
+                biggest = biggest.max(jac[(i, j)].abs());
+            }
+        }
+        worst / biggest
+    }
+
+    fn state(h: usize) -> Vec<f64> {
+        // A plausible orbit: mean, first harmonic 0.3, decaying higher harmonics, Ω = 0.93.
+        let n = 2 * h + 1;
+        let mut u = vec![0.0; n + 1];
+        u[0] = -0.05;
+        for k in 1..=h {
+            let d = 0.3 * 0.2_f64.powi(k as i32 - 1);
+            u[2 * k - 1] = d * 0.8;
+            u[2 * k] = -d * 0.6;
+        }
+        u[n] = 0.93;
+        u
+    }
+
+    #[test]
+    fn hb_jacobian_matches_differences() {
+        // Central differences with h ≈ 1e-6 are accurate to about h² · |R'''| + ε/h ≈ 1e-10.
+        let p = PowerLawParams::new(4.076, -0.2204, -0.03766, 0.04312, 1.0).unwrap();
+        let (taylor, full) = (TaylorModel::new(p), FullModel::new(p));
+        let h = 4;
+        let u = state(h);
+        let e1 = jacobian_error(&mut HbSystem::new(&taylor, 0.007, h, 32), &u);
+        let e2 = jacobian_error(&mut HbSystem::new(&full, 0.007, h, 32), &u);
+        assert!(e1 < 1e-8 && e2 < 1e-8, "{e1:e} {e2:e}");
+    }
+
+    #[test]
+    fn fold_jacobian_matches_differences() {
+        let p = PowerLawParams::new(4.076, -0.2204, -0.03766, 0.04312, 1.0).unwrap();
+        let (taylor, full) = (TaylorModel::new(p), FullModel::new(p));
+        let h = 3;
+        let n = 2 * h + 1;
+        let base = state(h);
+        let mut u = base[..n].to_vec();
+        u.extend((0..n).map(|i| ((i as f64) * 0.7).sin()));
+        u.push(base[n]);
+        u.push(0.007);
+        for e in [
+            {
+                let mut s = FoldSystem::new(&taylor, h, 16);
+                s.c.iter_mut()
+                    .enumerate()
+                    .for_each(|(i, c)| *c = 1.0 / (1.0 + i as f64));
+                jacobian_error(&mut s, &u)
+            },
+            {
+                let mut s = FoldSystem::new(&full, h, 16);
+                s.c.iter_mut()
+                    .enumerate()
+                    .for_each(|(i, c)| *c = 1.0 / (1.0 + i as f64));
+                jacobian_error(&mut s, &u)
+            },
+        ] {
+            assert!(e < 1e-8, "{e:e}");
+        }
+    }
+}
