@@ -1,6 +1,7 @@
 //! Dynamics of a forced single-degree-of-freedom oscillator with power-law stiffness and damping
-//! (MODEL.md §5; the paper's §4). The crate is generic: it knows nothing about wheels or rails and takes
-//! only dimensionless parameters.
+//! (MODEL.md §5; the paper's §4): time integration and sweeps, and harmonic balance with continuation,
+//! Floquet stability, folds and the cusp. The crate is generic: it knows nothing about wheels or rails
+//! and takes only dimensionless parameters.
 //!
 //! # Equations and conventions
 //!
@@ -102,6 +103,125 @@
 //! a 10⁴ times stricter one. RK4 runs at about 17 million steps per second on one core; a 121-point
 //! up-and-down sweep of the σ = 0.4 µm case takes about a quarter of a second on two cores.
 //!
+//! # Harmonic balance, continuation, stability, folds and the cusp
+//!
+//! [`hb_branch`] traces the whole response curve — stable and unstable branches — of
+//! `Z'' + g(Z, Z') = F cos(Ωτ)` by multi-harmonic balance and pseudo-arclength continuation in `Ω`,
+//! with the Floquet stability of every point and its folds located exactly; [`hb_cusp`] continues the
+//! folds in `(Ω, F)` down to the cusp, the smallest forcing with hysteresis. [`hb_solve`] gives one
+//! point, [`hb_solutions_at`] every solution of a branch at a given `Ω` (e.g. on a sweep's grid).
+//! Settings: [`HbSettings`] and [`CuspSettings`]; results: [`HbBranch`] (points [`HbPoint`], segments
+//! [`BranchSegment`], folds [`Fold`]) and [`Cusp`] ([`FoldCurve`]s). Fold location and the cusp need
+//! the second derivatives of `g` ([`SecondDerivatives`], implemented for both power-law models).
+//!
+//! **Harmonic balance.** The unknowns are `x = [c0, a1, b1, …, aH, bH]` of
+//! `Z(θ) = c0 + Σ_k a_k cos kθ + b_k sin kθ`, `θ = Ωτ` (default `H = 7`; the quadratic stiffness makes
+//! the mean `S0` and `S2` essential). The residual is the discrete Fourier projection `P` of the
+//! equation on `M` time samples, `R(x, Ω) = P[g(Z, Z')] − Ω²k² x_k − F e_{a1}`, by the alternating
+//! frequency–time scheme: an inverse FFT (rustfft) of the packed spectrum of `Z + iZ'` gives the
+//! samples, the model is evaluated sample by sample, and one forward FFT of two packed real signals
+//! projects them back. `S0 = c0`, `S_k = √(a_k² + b_k²)`, `φ_k = atan2(−b_k, a_k)` compare directly
+//! with [`Harmonics`]. The Jacobian `∂R/∂x` is the exact derivative of the discrete residual: the
+//! projection of `∂g/∂Z δZ + ∂g/∂Z' δZ'` is a discrete convolution with the spectra of the sampled
+//! `∂g/∂Z` and `∂g/∂Z'` (indices modulo `M`), and `∂R/∂Ω = −2Ωk²x_k + P[∂g/∂Z' · Z'/Ω]`; no finite
+//! differences (the tests check both against differences). Newton's method solves the bordered
+//! `(2H+2)`-square system (the residual plus one constraint row: a fixed `Ω` or the arclength plane)
+//! with faer's partial-pivoting LU on preallocated storage; it converges when the scaled step is
+//! below `newton_tolerance` (1e-10).
+//!
+//! **Sample count.** `M` is the smallest power of two `≥ 4H + 1` (32 for `H = 7`). `Z` carries
+//! harmonics up to `H`, the Taylor model's polynomial part is at most cubic, so `Z³` carries harmonics
+//! up to `3H`; a DFT on `M` points folds harmonic `m` onto `m ± M`, which lands on a retained
+//! harmonic `k ≤ H` only if `M − 3H ≤ H`. With `M ≥ 4H + 1` the cubic (and the quadratic) terms are
+//! projected without aliasing. The non-polynomial `(1+Z)^n` and `(1+Z)^α` have geometrically
+//! decaying spectra and alias only from harmonic `M − H = 25` on: measured on the σ = 0.4 µm case,
+//! `S1` at the resonance peak is the same to 1e-15 with `M = 32`, 64 and 128. Convergence in `H`
+//! there: `S1` changes by 1.4e-4 (`H` = 3), 5.9e-8 (5), 1.4e-10 (7) from its `H = 11` value, and the
+//! folds move by less than 1e-9 from `H = 7` to 9.
+//!
+//! **Continuation.** Distances are measured in the scaled metric `ds² = |dx|²/A² + dΩ²/(Ω_max −
+//! Ω_min)²`, `A` the peak of the response linearized at rest over the window (capped at
+//! `max(1, F)`), so both parts of the curve count. The branch starts at `omega_min` by Newton from that
+//! linear response (ramping the force in 4, 16 or 64 stages if needed). Each step predicts along the
+//! unit tangent, corrects in the plane orthogonal to it (Keller's pseudo-arclength condition) and
+//! takes the new tangent from the same factorization (`[J; t_prev] t = e`); a step is accepted when
+//! the corrector converged within 8 iterations, the tangent turned by at most 0.3 rad and the
+//! corrector moved less than the step from the prediction (no jump to another part of the curve).
+//! The step grows by 1.5 after a corrector of at most 3 iterations (up to 0.05) and halves after a
+//! rejection; below `step_min` (1e-7) continuation stops with [`HbFailure::StepBelowFloor`] and the
+//! last good point. Leaving the window, the last point is solved exactly at the bound. Every cap
+//! (iterations, points, steps) is finite, so nothing can hang.
+//!
+//! **Contact loss.** The regime switch is evaluated in the time domain, at the AFT samples and on the
+//! dense Floquet grid. The Taylor model is undefined for `1 + Z ≤ 0`; the full model's residual is not
+//! differentiable there — the contact damping `2ζ2(1+Z)^n Z'`, `n < 0`, is singular at `1 + Z = 0`
+//! and the damping jumps at the switch — so Newton cannot converge in general (measured on the
+//! σ = 0.5 µm full model: sampled-switch solutions past contact loss differed from DOP853 steady states
+//! by 2 % in `S1` with `M` from 32 to 2048, and produced spurious folds). For both models a step whose
+//! orbit loses contact is therefore rejected, the boundary is located by bisection on the step length
+//! to `step_min`, and the segment ends with [`BranchEnd::ContactLoss`] (its last point has
+//! `z_min` within about 1e-7 of −1). The curve beyond the region of contact loss is then traced as a
+//! second segment from `omega_max` ([`BranchSegment`]). For responses that lose contact use the
+//! time-domain sweep with the adaptive integrator.
+//!
+//! **Stability: Floquet multipliers from the monodromy matrix** (not Hill's method). The orbit is
+//! rebuilt from its coefficients on `2N` points of one period (a zero-padded inverse FFT, exact for the
+//! truncated series) and the 2×2 variational equations
+//! `dy/dθ = (1/Ω) [[0, 1], [−∂g/∂Z, −∂g/∂Z']] y` are integrated over the period with `N = 256` RK4
+//! steps whose stages fall on those points; the eigenvalues of the result are the two multipliers.
+//! Liouville's formula gives their product exactly, `exp(−(1/Ω) ∫ ∂g/∂Z' dθ)`, and the matrix is
+//! rescaled to it, which keeps RK4's `O(h⁴)` accuracy for the trace and makes the modulus of a
+//! complex pair exact (the linear oscillator's `|μ| = e^{−ζT}` to 1e-13; the determinant defect itself
+//! is 5e-9 on the σ = 0.4 µm case). Why not Hill's method: for a single degree of freedom it returns `2(2H+1)`
+//! eigenvalues of which only two are physical, and picking them (by the smallest imaginary part or
+//! the most symmetric eigenvectors) is a heuristic that fails near folds and at large amplitude;
+//! the monodromy matrix gives exactly the two multipliers, with a known, checked error, at about
+//! 15 µs per point (256 steps; with 128 steps the multiplier at a fold is off by 8e-7, with 256 by
+//! 5e-8). `stable` is `max |μ| < 1`. Caveat: for `n < 0`, `∂g/∂Z ∝ (1+Z)^(n−1) Z'` is not
+//! integrable as `1 + z_min → 0`, so the multipliers of orbits within about 1e-4 of contact loss are
+//! unreliable.
+//!
+//! **Folds.** A sign change of `dΩ/ds` (the `Ω` component of the unit tangent) between neighbouring
+//! points brackets a fold; Newton on the fold-extended system in `(x, φ, Ω)` — `R = 0`,
+//! `∂R/∂x · φ = 0`, `c·φ = 1` — locates it, starting from the nearer bracket point with the
+//! tangent's `x` part as the null vector `φ` (at a fold the tangent is `(φ, 0)`). Its Jacobian needs
+//! `∂(J_x φ)/∂x = P[p̃ δZ + q̃ δZ']`, `p̃ = g_zz Φ + g_zv Φ'`, `q̃ = g_zv Φ + g_vv Φ'`, the same
+//! convolution with the spectra of these signals. Newton converges quadratically to a scaled step of
+//! 1e-10, so `Ω_f` is exact to far better than 1e-8 for the discretized system. Cross-check: the
+//! Floquet multiplier at the located folds of the paper's cases is `1 ± 3e-7` (`H = 7`; the rest is
+//! the truncation in `H`).
+//!
+//! **Fold classification** (derived from the branch geometry, not assumed softening). Near a fold
+//! both branch pieces exist on one side of `Ω_f`: below it if `Ω` has a maximum along the branch
+//! (`dΩ/ds` goes from + to −), so the *up* sweep runs into it, above it for a minimum (the *down*
+//! sweep). There the stable node and the unstable saddle merge and vanish; past `Ω_f` the state
+//! drifts along the former centre manifold, i.e. along the null vector, towards the side where the
+//! saddle was (normal form `ẏ = μ + y²`: for `μ < 0` the node is at `y = −√−μ`, the saddle at
+//! `+√−μ`; for `μ > 0`, `ẏ > 0`). So `S1` *rises* when the unstable piece has the larger `S1`, and
+//! falls otherwise. The stable and unstable pieces are read from the Floquet flags of the bracket
+//! points. Up + rise is MODEL.md's jump-up ([`FoldKind::JumpUp`]), down + fall its jump-down
+//! ([`FoldKind::JumpDown`]); a hardening system gives [`FoldKind::FallOnUpSweep`] and
+//! [`FoldKind::RiseOnDownSweep`]; a fold with no stable piece is [`FoldKind::Unreachable`]. For the
+//! paper's softening cases this reproduces the sweeps: the lower branch ends at the larger fold (jump
+//! up), the resonant branch at the smaller (jump down). [`HbBranch::jump_up_omega`] is the lowest
+//! jump-up fold, [`HbBranch::jump_down_omega`] the highest jump-down fold.
+//!
+//! **Cusp.** From the first fold of the branch at `force_max`, the fold-extended system in
+//! `(x, φ, Ω, F)` is continued by pseudo-arclength towards decreasing `F` (the normalization `c` is
+//! renewed when `φ` turns by more than 60°). At the cusp the two fold curves meet: along the fold
+//! curve `F` has a minimum, `dF/ds` changes sign, and it is located by the Illinois method on `dF/ds`
+//! along the curve (at a true cusp `dΩ/ds` vanishes too: reported as a check); the continuation then
+//! runs up the second fold curve to `force_max`. Below the cusp force every `Ω` has a single stable
+//! response. The single-harmonic Duffing cusp is reproduced to 1e-9 of its closed form.
+//!
+//! **Accuracy and speed (measured).** On all seven paper cases every settled point of the 121-point
+//! RK4 sweeps matches a stable harmonic-balance solution to 8e-6 relative in `S1` (RK4's own error at
+//! 128 steps per period), and the folds lie within one grid step of the sweeps' jumps (σ = 0.4 µm:
+//! folds 0.964044 and 0.901465, refined sweep jumps 0.96405 and 0.90146). A full curve with stability
+//! and folds of the σ = 0.4 µm case takes about 3 ms on one core (80 points), 170 times less than the
+//! 121-point up-and-down RK4 sweep on one core (0.52 s); the cusp about 10 ms. The hot path (AFT,
+//! Newton, tangents, Floquet) allocates nothing: a branch allocates about one vector per point.
+//!
 //! # Examples
 //!
 //! ```
@@ -132,6 +252,15 @@
 //! };
 //! let result = sweep(&full, force, &sweep_settings)?;
 //! assert_eq!(result.up.len(), 7);
+//!
+//! // The whole response curve by harmonic balance, its folds, and the cusp of bistability.
+//! let taylor = TaylorModel::new(params);
+//! let branch = hb_branch(&taylor, force, &HbSettings::default())?;
+//! let (up, down) = (branch.jump_up_omega.unwrap(), branch.jump_down_omega.unwrap());
+//! assert!((up - 0.96404).abs() < 1e-4 && (down - 0.90146).abs() < 1e-4);
+//! assert!(branch.points.iter().any(|p| !p.stable)); // the middle branch
+//! let cusp = hb_cusp(&taylor, force, &CuspSettings::default())?;
+//! assert!(cusp.cusp_force < force);
 //! # Ok::<(), wheelrail_dynamics::DynamicsError>(())
 //! ```
 #![warn(missing_docs)]

@@ -490,9 +490,10 @@ pub fn hb_branch<M: SecondDerivatives>(
     let mut folds = Vec::new();
     let mut segments = Vec::new();
     let (mut rejected, mut step_range) = (0, (f64::INFINITY, 0.0_f64));
-    for tr in &traces {
+    let start_force_stages = traces[0].stages;
+    for tr in traces {
         let offset = points.len();
-        for mut f in locate_folds(&mut ctx, tr) {
+        for mut f in locate_folds(&mut ctx, &tr) {
             f.after_point += offset;
             folds.push(f);
         }
@@ -507,7 +508,7 @@ pub fn hb_branch<M: SecondDerivatives>(
             step_range.0.min(tr.step_range.0),
             step_range.1.max(tr.step_range.1),
         );
-        points.extend(tr.points.iter().cloned());
+        points.extend(tr.points);
     }
     let jump_up_omega = folds
         .iter()
@@ -528,7 +529,7 @@ pub fn hb_branch<M: SecondDerivatives>(
         points: points.len() as u32,
         rejected_steps: rejected,
         newton_iterations: ctx.iterations,
-        start_force_stages: traces[0].stages,
+        start_force_stages,
         max_residual,
         step_range,
         max_liouville_defect: ctx.liouville_defect,
