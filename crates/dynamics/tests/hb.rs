@@ -518,6 +518,42 @@ fn cusp_of_sigma04_bounds_the_hysteresis() {
 }
 
 #[test]
+fn sigma05_is_bistable_far_below_the_papers_threshold() {
+    // The paper states that σ = 0.5 µm turns bistable for F_n ≥ 1.06; harmonic balance puts the cusp
+    // at F_n ≈ 0.048. Independent check at F_n = 0.1: inside the predicted band two stable responses
+    // coexist, and RK4 started from each (perturbed by 1e-3 of its amplitude) settles back to it.
+    let case = &PAPER_CASES[3];
+    let model = TaylorModel::new(case.params());
+    let force = 0.1 * case.force;
+    let s = HbSettings::default();
+    let c = hb_cusp(&model, case.force, &CuspSettings::default()).unwrap();
+    let fn_cusp = c.cusp_force / case.force;
+    assert!(fn_cusp < 0.1, "{fn_cusp}");
+    let b = hb_branch(&model, force, &s).unwrap();
+    assert_eq!(b.folds.len(), 2);
+    let omega = 0.5 * (b.folds[0].omega + b.folds[1].omega);
+    let stable: Vec<HbPoint> = hb_solutions_at(&model, force, &b, omega, &s)
+        .unwrap()
+        .into_iter()
+        .filter(|p| p.stable)
+        .collect();
+    assert_eq!(stable.len(), 2);
+    for p in &stable {
+        let mut start = initial_state(p);
+        start.z += 1e-3 * p.s1;
+        let ss =
+            steady_state(&model, force, omega, start, &SteadyStateSettings::default()).unwrap();
+        let s1 = ss.harmonics.unwrap().s1;
+        assert!(
+            ss.settled && ((s1 - p.s1) / p.s1).abs() < 1e-4,
+            "{s1} vs {}",
+            p.s1
+        );
+    }
+    assert!(stable[1].s1 > 2.0 * stable[0].s1);
+}
+
+#[test]
 fn no_fold_below_the_cusp_is_a_typed_error() {
     let case = &PAPER_CASES[0];
     let model = TaylorModel::new(case.params());

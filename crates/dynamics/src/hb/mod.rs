@@ -319,9 +319,10 @@ pub struct HbPoint {
     /// The orbit enters [`crate::Regime::Separated`] (full model: contact loss during the period).
     pub contact_loss: bool,
     /// `dΩ/ds`, the `Ω` component of the unit tangent in the scaled metric (its sign changes at a
-    /// fold).
+    /// fold). On a branch the tangent points along the continuation; for a point of [`hb_solve`] or
+    /// [`hb_solutions_at`] it is oriented towards increasing `Ω` (so only `|dΩ/ds|` is meaningful).
     pub d_omega_ds: f64,
-    /// Scaled arclength from the start of its segment.
+    /// Scaled arclength from the start of its segment (0 for single points).
     pub arclength: f64,
     /// Newton iterations spent on this point.
     pub newton_iterations: u32,
