@@ -64,9 +64,10 @@ pub use report::{
     load_share_grid,
 };
 pub use response::{
-    BackboneReport, BackboneReportPoint, FrcReport, OscillatorSpec, Peak, backbone,
-    backbone_symmetric, damping_ratio_at_static_deflection, frequency_response,
-    frequency_response_of, oscillator_of,
+    BackboneReport, BackboneReportPoint, CuspReport, FoldCurvePointReport, FoldReport, FrcReport,
+    HbPointReport, HbReport, OscillatorSpec, Peak, backbone, backbone_symmetric, cusp,
+    damping_ratio_at_static_deflection, frequency_response, frequency_response_of,
+    harmonic_balance, oscillator_of,
 };
 pub use scenario::{
     BetaNRule, CharacteristicSpec, CustomMedium, DampingName, DynamicsSpec, ExcitationSpec,

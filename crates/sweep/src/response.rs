@@ -300,3 +300,190 @@ fn backbone_points(
         })
         .collect())
 }
+
+/// One point of a harmonic-balance branch as reported.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct HbPointReport {
+    /// Ω.
+    pub omega: f64,
+    /// Mean S0.
+    pub s0: f64,
+    /// First-harmonic amplitude S1.
+    pub s1: f64,
+    /// Second-harmonic amplitude S2.
+    pub s2: f64,
+    /// Floquet-stable.
+    pub stable: bool,
+    /// The largest Floquet multiplier modulus.
+    pub floquet_max_abs: f64,
+    /// Index of the branch segment the point belongs to (segments are separate lines).
+    pub segment: usize,
+}
+
+/// A fold of the branch as reported.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FoldReport {
+    /// Ω of the fold (located to 1e-8).
+    pub omega: f64,
+    /// S1 there.
+    pub s1: f64,
+    /// Which sweep meets it and what S1 does: `jump_up`, `jump_down`, `fall_on_up_sweep`,
+    /// `rise_on_down_sweep` or `unreachable`.
+    pub kind: wheelrail_dynamics::FoldKind,
+}
+
+/// A harmonic-balance frequency response (issue 6): the whole branch, unstable part included.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct HbReport {
+    /// `dimensionless` or `chain`.
+    pub source: &'static str,
+    /// The equation of motion.
+    pub model: ModelName,
+    /// Harmonics H.
+    pub harmonics: u32,
+    /// The oscillator.
+    pub oscillator: OscillatorSpec,
+    /// The branch points in arclength order.
+    pub branch: Vec<HbPointReport>,
+    /// Why each segment ended (Ω bounds or contact loss).
+    pub segment_ends: Vec<wheelrail_dynamics::BranchEnd>,
+    /// The located folds.
+    pub folds: Vec<FoldReport>,
+    /// The fold where the up sweep jumps up (the lowest such), if any.
+    pub jump_up_omega: Option<f64>,
+    /// The fold where the down sweep jumps down (the highest such), if any.
+    pub jump_down_omega: Option<f64>,
+    /// Work counters of the continuation.
+    pub diagnostics: wheelrail_dynamics::HbDiagnostics,
+}
+
+/// The harmonic-balance branch of `oscillator` over the window of `spec` with `spec.harmonics`.
+///
+/// # Errors
+/// [`SweepError::InvalidScenario`] for bad settings (keys `dynamics.*`); [`SweepError::Dynamics`]
+/// for bad parameters or a failed continuation (with the last good point).
+pub fn harmonic_balance(
+    oscillator: &OscillatorSpec,
+    spec: &DynamicsSpec,
+    source: &'static str,
+) -> Result<HbReport, SweepError> {
+    let settings = spec.hb_settings()?;
+    let model = oscillator.model(spec.model)?;
+    let b = wheelrail_dynamics::hb_branch(&model, oscillator.force, &settings)?;
+    let mut branch = Vec::with_capacity(b.points.len());
+    for (k, seg) in b.segments.iter().enumerate() {
+        for p in b.points.iter().skip(seg.start).take(seg.len) {
+            branch.push(HbPointReport {
+                omega: p.omega,
+                s0: p.s0,
+                s1: p.s1,
+                s2: p.s2,
+                stable: p.stable,
+                floquet_max_abs: p.floquet_max_abs,
+                segment: k,
+            });
+        }
+    }
+    Ok(HbReport {
+        source,
+        model: spec.model,
+        harmonics: settings.harmonics,
+        oscillator: *oscillator,
+        branch,
+        segment_ends: b.segments.iter().map(|s| s.end).collect(),
+        folds: b
+            .folds
+            .iter()
+            .map(|f| FoldReport {
+                omega: f.omega,
+                s1: f.s1,
+                kind: f.kind,
+            })
+            .collect(),
+        jump_up_omega: b.jump_up_omega,
+        jump_down_omega: b.jump_down_omega,
+        diagnostics: b.diagnostics,
+    })
+}
+
+/// A point of a fold curve in (F, Ω).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FoldCurvePointReport {
+    /// Dimensionless forcing F.
+    pub force: f64,
+    /// The fold's Ω.
+    pub omega: f64,
+}
+
+/// The cusp of bistability (issue 6): the smallest forcing with two coexisting responses.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CuspReport {
+    /// `dimensionless` or `chain`.
+    pub source: &'static str,
+    /// The equation of motion.
+    pub model: ModelName,
+    /// Harmonics H.
+    pub harmonics: u32,
+    /// The oscillator (its `force` is not used: the cusp varies F).
+    pub oscillator: OscillatorSpec,
+    /// F at the cusp.
+    pub cusp_force: f64,
+    /// Ω at the cusp.
+    pub cusp_omega: f64,
+    /// S1 at the cusp.
+    pub cusp_s1: f64,
+    /// The cusp as an excitation ratio F_n = F_e/(m g), when the dimensionless F per unit F_n is
+    /// known (the chain, or `--force` given with `--excitation-ratio`).
+    pub cusp_excitation_ratio: Option<f64>,
+    /// The upper end of the fold curves (dimensionless F).
+    pub force_max: f64,
+    /// The two fold curves, each from the cusp to `force_max` (or contact loss).
+    pub fold_curves: Vec<Vec<FoldCurvePointReport>>,
+}
+
+/// The cusp of `oscillator` (its α, n, ζ1, ζ2, β_n) with fold curves up to `spec.cusp_force_max`.
+/// `force_per_excitation` is the dimensionless F of F_n = 1, when known.
+///
+/// # Errors
+/// [`SweepError::InvalidScenario`] for bad settings; [`SweepError::Dynamics`] when there is no fold
+/// at `force_max` or the continuation fails.
+pub fn cusp(
+    oscillator: &OscillatorSpec,
+    spec: &DynamicsSpec,
+    force_per_excitation: Option<f64>,
+    source: &'static str,
+) -> Result<CuspReport, SweepError> {
+    let settings = wheelrail_dynamics::CuspSettings {
+        branch: spec.hb_settings()?,
+        ..Default::default()
+    };
+    crate::scenario::positive("dynamics.cusp_force_max", spec.cusp_force_max)?;
+    let model = oscillator.model(spec.model)?;
+    let c = wheelrail_dynamics::hb_cusp(&model, spec.cusp_force_max, &settings)?;
+    Ok(CuspReport {
+        source,
+        model: spec.model,
+        harmonics: settings.branch.harmonics,
+        oscillator: *oscillator,
+        cusp_force: c.cusp_force,
+        cusp_omega: c.cusp_omega,
+        cusp_s1: c.cusp_s1,
+        cusp_excitation_ratio: force_per_excitation
+            .filter(|f| *f > 0.0)
+            .map(|f| c.cusp_force / f),
+        force_max: c.force_max,
+        fold_curves: c
+            .fold_curves
+            .iter()
+            .map(|fc| {
+                fc.points
+                    .iter()
+                    .map(|p| FoldCurvePointReport {
+                        force: p.force,
+                        omega: p.omega,
+                    })
+                    .collect()
+            })
+            .collect(),
+    })
+}

@@ -430,6 +430,10 @@ pub struct DynamicsSpec {
     pub z0_max: f64,
     /// Number of backbone points, Z0 from 0 to `z0_max` inclusive.
     pub backbone_points: u32,
+    /// Harmonics H of the harmonic-balance method (plus the mean term).
+    pub harmonics: u32,
+    /// Upper end (dimensionless F) of the fold curves of the cusp computation.
+    pub cusp_force_max: f64,
 }
 
 impl Default for DynamicsSpec {
@@ -448,6 +452,8 @@ impl Default for DynamicsSpec {
             beta_n_rule: BetaNRule::Computed,
             z0_max: 0.5,
             backbone_points: 51,
+            harmonics: wheelrail_dynamics::HbSettings::default().harmonics,
+            cusp_force_max: 0.05,
         }
     }
 }
@@ -468,6 +474,22 @@ impl DynamicsSpec {
         s.steady.integrator = match self.integrator {
             IntegratorName::Rk4 => wheelrail_dynamics::Integrator::Rk4,
             IntegratorName::Adaptive => wheelrail_dynamics::Integrator::Adaptive,
+        };
+        s.validate()
+            .map_err(|e| dynamics_key_error(e, "dynamics"))?;
+        Ok(s)
+    }
+
+    /// The harmonic-balance settings (the frequency window of the sweeps, `harmonics`).
+    ///
+    /// # Errors
+    /// [`SweepError::InvalidScenario`] naming the `dynamics.*` key.
+    pub fn hb_settings(&self) -> Result<wheelrail_dynamics::HbSettings, SweepError> {
+        let s = wheelrail_dynamics::HbSettings {
+            harmonics: self.harmonics,
+            omega_min: self.omega_min,
+            omega_max: self.omega_max,
+            ..Default::default()
         };
         s.validate()
             .map_err(|e| dynamics_key_error(e, "dynamics"))?;
@@ -498,6 +520,8 @@ pub(crate) fn dynamics_key_error(
             ("dynamics", "points") => "dynamics.points",
             ("dynamics", "z0_max") => "dynamics.z0_max",
             ("dynamics", "backbone_points") => "dynamics.backbone_points",
+            ("dynamics", "harmonics") => "dynamics.harmonics",
+            ("dynamics", "force_max") => "dynamics.cusp_force_max",
             _ => "dynamics",
         }
     };
@@ -610,6 +634,8 @@ impl Scenario {
         self.characteristic_settings()?;
         self.dynamics.sweep_settings()?;
         positive("dynamics.z0_max", self.dynamics.z0_max)?;
+        self.dynamics.hb_settings()?;
+        positive("dynamics.cusp_force_max", self.dynamics.cusp_force_max)?;
         if self.dynamics.backbone_points < 2 {
             return Err(invalid(
                 "dynamics.backbone_points",

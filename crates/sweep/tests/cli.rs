@@ -457,3 +457,95 @@ fn backbone_json_and_errors() {
     );
     assert_input_error(&["backbone"], "--alpha", "required");
 }
+
+#[test]
+fn frc_hb_json_has_the_branch_the_folds_and_the_jumps() {
+    let mut args = vec!["frc", "--method", "hb", "--json"];
+    args.extend(PAPER_CASE);
+    let v = json(&args);
+    let branch = v["branch"].as_array().unwrap();
+    assert!(branch.len() > 20);
+    for key in ["omega", "s0", "s1", "s2", "stable", "floquet_max_abs"] {
+        assert!(branch[0].get(key).is_some(), "branch[].{key}");
+    }
+    // the middle branch between the folds is unstable
+    assert!(branch.iter().any(|p| p["stable"] == false));
+    let folds = v["folds"].as_array().unwrap();
+    assert_eq!(folds.len(), 2);
+    for f in folds {
+        assert!(f.get("omega").is_some() && f.get("s1").is_some() && f.get("kind").is_some());
+    }
+    // the time-domain helper's refined jumps for this case: 0.96405 and 0.90146
+    let ju = v["jump_up_omega"].as_f64().unwrap();
+    let jd = v["jump_down_omega"].as_f64().unwrap();
+    assert!(
+        (ju - 0.96405).abs() < 2e-4 && (jd - 0.90146).abs() < 2e-4,
+        "{ju} {jd}"
+    );
+}
+
+#[test]
+fn cusp_json_and_errors() {
+    // σ = 0.5 µm, 200 km/h (Table 2/3 through MODEL.md §5.1), without --force
+    let v = json(&[
+        "cusp",
+        "--json",
+        "--alpha",
+        "4.22",
+        "--damping-index",
+        "-0.1102",
+        "--zeta1",
+        "-0.04324",
+        "--zeta2",
+        "0.04545",
+    ]);
+    let f = v["cusp_force"].as_f64().unwrap();
+    assert!(
+        f > 0.0 && f < 0.00679,
+        "the cusp lies below F(F_n = 1): {f}"
+    );
+    assert_eq!(v["fold_curves"].as_array().unwrap().len(), 2);
+    assert!(v["fold_curves"][0][0].get("force").is_some());
+    assert!(v["cusp_excitation_ratio"].is_null());
+    // the chain knows F per unit F_n, so it gives the cusp as an excitation ratio (a lighter
+    // solid loss factor than the default 0.05 leaves the contact light enough to fold)
+    let v = json(&[
+        "cusp",
+        "--json",
+        "--damping",
+        "solid-only",
+        "--contact-loss-factor",
+        "0.01",
+        "--sigma-um",
+        "0.5",
+        "--damping-n-max",
+        "8",
+    ]);
+    assert!(v["cusp_excitation_ratio"].is_number());
+    // a heavily damped contact has no fold below --force-max: a clear one-line error
+    let o = wheelrail(&["cusp", "--damping", "solid-only", "--sigma-um", "0.5"]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.contains("--force-max") && err.trim_end().lines().count() == 1,
+        "{err}"
+    );
+    assert_input_error(&["cusp", "--alpha", "4"], "--damping-index", "required");
+    assert_input_error(
+        &[
+            "cusp",
+            "--alpha",
+            "4",
+            "--damping-index",
+            "0",
+            "--zeta1",
+            "0.01",
+            "--zeta2",
+            "0",
+            "--force",
+            "0.1",
+        ],
+        "--force",
+        "unexpected",
+    );
+}

@@ -301,6 +301,9 @@ pub struct SweepArgs {
     /// Refine the jump frequencies by bisection in Ω (to 1e-4).
     #[arg(long)]
     pub refine_jumps: bool,
+    /// Harmonics H of the harmonic-balance method (plus the mean term).
+    #[arg(long, value_name = "H")]
+    pub harmonics: Option<u32>,
 }
 
 fn parse_integrator(s: &str) -> Result<IntegratorName, String> {
@@ -332,6 +335,9 @@ impl SweepArgs {
         }
         if self.refine_jumps {
             d.refine_jumps = true;
+        }
+        if let Some(h) = self.harmonics {
+            d.harmonics = h;
         }
     }
 }

@@ -8,6 +8,7 @@
 mod args;
 mod backbone;
 mod characterize;
+mod cusp;
 mod frc;
 mod loadshare;
 mod output;
@@ -37,6 +38,9 @@ enum Command {
     /// Frequency-response curves by up and down sweeps with jump detection (MODEL.md §5.4), from
     /// dimensionless parameters or from the scenario through the whole chain.
     Frc(frc::FrcArgs),
+    /// The cusp of bistability: the smallest excitation with two coexisting responses
+    /// (harmonic balance, two-parameter fold continuation).
+    Cusp(cusp::CuspArgs),
     /// Runs a scenario file (or its grid) through the whole chain and writes results.json, CSV
     /// tables and plots.
     Run(run::RunArgs),
@@ -56,6 +60,7 @@ fn main() -> ExitCode {
         Command::Characterize(a) => characterize::run(&a),
         Command::Backbone(a) => backbone::run(&a),
         Command::Frc(a) => frc::run(&a),
+        Command::Cusp(a) => cusp::run(&a),
         Command::Run(a) => run::run(&a),
     };
     match result {

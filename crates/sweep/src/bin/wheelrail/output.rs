@@ -35,6 +35,14 @@ impl Failure {
                 value,
                 reason,
             }) => Failure::Input(format!("{} {value}: {reason}", crate::args::flag_of(field))),
+            SweepError::Dynamics(wheelrail_dynamics::DynamicsError::HarmonicBalance {
+                reason: wheelrail_dynamics::HbFailure::NoFold,
+                force,
+                ..
+            }) => Failure::Compute(format!(
+                "no fold on the harmonic-balance branch at F = {force:e}: the response is \
+                 single-valued up to there, so there is no cusp below it; raise --force-max"
+            )),
             other => Failure::Compute(one_line(&other.to_string())),
         }
     }
