@@ -246,3 +246,100 @@ pub fn frc_panel(title: &str, cases: &[(&str, &FrcReport)]) -> Panel {
         .with_series(Series::sweep_up("sweep up", vec![]).with_color(black))
         .with_series(Series::sweep_down("sweep down", vec![]).with_color(black))
 }
+
+/// Frequency response with harmonic balance (Figs. 9–11 overlaid, issue 6): per case the
+/// harmonic-balance branch as lines (stable solid, unstable dashed), the time-integration sweeps
+/// as symbols on top (▲ up, ▽ down), and the folds marked ✕.
+pub fn frc_hb_panel(
+    title: &str,
+    cases: &[(&str, &FrcReport, Option<&crate::response::HbReport>)],
+) -> Panel {
+    let mut panel = Panel::new(
+        title,
+        Axis::linear("excitation frequency Ω (–)"),
+        Axis::linear("first-harmonic amplitude S1 (–)"),
+    )
+    .with_legend(LegendPosition::OutsideRight);
+    for (i, (label, r, hb)) in cases.iter().enumerate() {
+        let color = SeriesColor::Palette(i);
+        let symbols = |pts: &[wheelrail_dynamics::SweepPoint], up: bool| {
+            let v: Vec<(f64, f64)> = pts
+                .iter()
+                .map(|p| (p.omega, p.s1.unwrap_or(f64::NAN)))
+                .collect();
+            let mut s = sweep_series("", v, up, color);
+            // symbols only: the branch carries the line
+            s.remove(0);
+            s
+        };
+        match hb {
+            Some(hb) => {
+                let segments = hb
+                    .branch
+                    .iter()
+                    .map(|p| p.segment)
+                    .max()
+                    .map_or(0, |m| m + 1);
+                for k in 0..segments {
+                    let pts = hb
+                        .branch
+                        .iter()
+                        .filter(|p| p.segment == k)
+                        .map(|p| (p.omega, p.s1, p.stable));
+                    let name = if k == 0 { *label } else { "" };
+                    panel = panel.with_all_series(Series::branch(name, pts, color));
+                }
+                for f in &hb.folds {
+                    panel = panel
+                        .with_marker(Marker::fold(f.omega, f.s1).with_color(SeriesColor::BLACK));
+                }
+                panel = panel
+                    .with_all_series(symbols(&r.sweep.up, true))
+                    .with_all_series(symbols(&r.sweep.down, false));
+            }
+            None => {
+                panel = panel
+                    .with_all_series(sweep_series(
+                        label,
+                        r.sweep
+                            .up
+                            .iter()
+                            .map(|p| (p.omega, p.s1.unwrap_or(f64::NAN)))
+                            .collect(),
+                        true,
+                        color,
+                    ))
+                    .with_all_series(sweep_series(
+                        "",
+                        r.sweep
+                            .down
+                            .iter()
+                            .map(|p| (p.omega, p.s1.unwrap_or(f64::NAN)))
+                            .collect(),
+                        false,
+                        color,
+                    ));
+            }
+        }
+        if r.contact_loss_points > 0 {
+            panel = panel.with_note(format!(
+                "{label}: {} sweep points lost contact (1 + Z ≤ 0)",
+                r.contact_loss_points
+            ));
+        }
+    }
+    let black = SeriesColor::BLACK;
+    panel
+        .with_series(Series::stable("HB stable", vec![]).with_color(black))
+        .with_series(Series::unstable("HB unstable", vec![]).with_color(black))
+        .with_series(
+            Series::sweep_up("sweep up", vec![])
+                .with_color(black)
+                .with_style(SeriesStyle::Points),
+        )
+        .with_series(
+            Series::sweep_down("sweep down", vec![])
+                .with_color(black)
+                .with_style(SeriesStyle::Points),
+        )
+}

@@ -14,13 +14,13 @@ use wheelrail_lubrication::{InterfaceLaws, MediumPreset, dynamic_parameters};
 use crate::error::SweepError;
 use crate::figures::{
     CharacteristicCase, PublishedLaw, backbone_panel, damping_panel, force_deflection_panel,
-    frc_panel,
 };
 use crate::pipeline::{RunResult, run_scenario};
 use crate::plot::{Axis, Figure, LegendPosition, Panel, Series, SeriesColor};
 use crate::report::{CharacterizeReport, LoadShareReport, characterize, load_share_grid};
 use crate::response::{
-    BackboneReport, FrcReport, OscillatorSpec, backbone_symmetric, frequency_response,
+    BackboneReport, CuspReport, FrcReport, HbReport, OscillatorSpec, backbone_symmetric, cusp,
+    frequency_response, harmonic_balance,
 };
 use crate::scenario::{DampingName, DynamicsSpec, MediumSpec, Scenario};
 
@@ -235,6 +235,8 @@ pub struct FrcCase {
     pub damping: Option<DampingName>,
     /// The result.
     pub frc: FrcReport,
+    /// The harmonic-balance branch of the same oscillator (issue 6), or why there is none.
+    pub hb: Result<HbReport, String>,
 }
 
 impl FrcCase {
@@ -270,6 +272,22 @@ pub struct Reproduction {
     pub frc: Vec<FrcCase>,
     /// Track-B pipeline notes per (σ, speed, medium), for the figures.
     pub notes: Vec<String>,
+    /// The cusp of bistability per roughness at 200 km/h (issue 6), per track.
+    pub cusps: Vec<CuspRow>,
+    /// Track B: the solid loss factor η_c that puts σ = 0.5 µm's cusp at the paper's F_n = 1.06,
+    /// if one in [0.001, 0.05] does.
+    pub loss_factor_for_paper_threshold: Option<f64>,
+}
+
+/// The cusp of one roughness and track.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CuspRow {
+    /// The track.
+    pub track: Track,
+    /// Roughness (µm).
+    pub sigma_um: f64,
+    /// The cusp, or why there is none.
+    pub cusp: Result<CuspReport, String>,
 }
 
 /// The damping-index range of track B's fits: MODEL.md's [−3, 3] excludes the solid-only law at
@@ -286,6 +304,9 @@ fn scenario_at(base: &Scenario, sigma_um: f64, speed_kmh: f64, medium: MediumPre
 
 /// The dynamics settings of the reproduction.
 fn dynamics(settings: ReproduceSettings) -> DynamicsSpec {
+    // the default cusp window, F ≤ 0.05 (F_n ≈ 7): a larger upper end can start the fold curves
+    // from folds that contact loss creates on a strongly forced branch, whose curves meet at a
+    // second, larger cusp (σ = 0.5 µm, track A: 3.4e-3 from F = 0.1 against 3.3e-4 from 0.05)
     let mut d = DynamicsSpec::default();
     if settings.quick {
         d.points = 41;
@@ -520,14 +541,12 @@ pub fn reproduce(settings: ReproduceSettings) -> Result<Reproduction, SweepError
                     (osc, Some(r.damping_used))
                 }
             };
-            let frc = frequency_response(
-                &osc,
-                &base.dynamics,
-                match j.track {
-                    Track::A => "dimensionless",
-                    Track::B => "chain",
-                },
-            )?;
+            let source = match j.track {
+                Track::A => "dimensionless",
+                Track::B => "chain",
+            };
+            let frc = frequency_response(&osc, &base.dynamics, source)?;
+            let hb = harmonic_balance(&osc, &base.dynamics, source).map_err(|e| e.to_string());
             Ok(Some(FrcCase {
                 figure: j.figure,
                 track: j.track,
@@ -537,9 +556,32 @@ pub fn reproduce(settings: ReproduceSettings) -> Result<Reproduction, SweepError
                 excitation_ratio: j.f_n,
                 damping,
                 frc,
+                hb,
             }))
         })
         .collect::<Result<_, _>>()?;
+    // the cusp per roughness at 200 km/h, both tracks
+    let mut cusps = Vec::new();
+    for &sigma in &PANEL_SIGMAS_UM {
+        if let Some(c) = published.case(200.0, sigma) {
+            let osc = published_oscillator(c, &base, 1.0)?;
+            let c = cusp(&osc, &base.dynamics, Some(osc.force), "dimensionless");
+            cusps.push(CuspRow {
+                track: Track::A,
+                sigma_um: sigma,
+                cusp: c.map_err(|e| cusp_error(&e, osc.force)),
+            });
+        }
+        if let Some(osc) = run_of(sigma, 200.0, MediumPreset::Water).and_then(|r| r.oscillator) {
+            let c = cusp(&osc, &base.dynamics, Some(osc.force), "chain");
+            cusps.push(CuspRow {
+                track: Track::B,
+                sigma_um: sigma,
+                cusp: c.map_err(|e| cusp_error(&e, osc.force)),
+            });
+        }
+    }
+    let loss_factor_for_paper_threshold = calibrate_loss_factor(&base, 0.5, 1.06);
     Ok(Reproduction {
         settings,
         published,
@@ -550,7 +592,67 @@ pub fn reproduce(settings: ReproduceSettings) -> Result<Reproduction, SweepError
         fig8,
         frc: frc.into_iter().flatten().collect(),
         notes,
+        cusps,
+        loss_factor_for_paper_threshold,
     })
+}
+
+/// A cusp failure in words: no fold up to the fold window's upper force is the common case (a
+/// heavily damped contact).
+fn cusp_error(e: &SweepError, force_per_excitation: f64) -> String {
+    match e {
+        SweepError::Dynamics(wheelrail_dynamics::DynamicsError::HarmonicBalance {
+            reason: wheelrail_dynamics::HbFailure::NoFold,
+            force,
+            ..
+        }) => format!(
+            "no fold up to F = {force} (F_n = {:.1}): single-valued",
+            force / force_per_excitation
+        ),
+        other => other.to_string(),
+    }
+}
+
+/// The cusp excitation ratio of track B at roughness `sigma_um`, 200 km/h, with solid-only damping
+/// of loss factor `eta_c`; +∞ when the branch has no fold within the cusp window (the cusp lies
+/// above it); `None` when the chain or the continuation fails otherwise.
+fn track_b_cusp_excitation(base: &Scenario, sigma_um: f64, eta_c: f64) -> Option<f64> {
+    let mut s = scenario_at(base, sigma_um, 200.0, MediumPreset::Water);
+    s.characteristic.damping = DampingName::SolidOnly;
+    s.vehicle.contact_loss_factor = eta_c;
+    let (_, osc) = crate::response::oscillator_of(&s).ok()?;
+    match cusp(&osc, &base.dynamics, Some(osc.force), "chain") {
+        Ok(c) => c.cusp_excitation_ratio,
+        Err(SweepError::Dynamics(wheelrail_dynamics::DynamicsError::HarmonicBalance {
+            reason: wheelrail_dynamics::HbFailure::NoFold,
+            ..
+        })) => Some(f64::INFINITY),
+        Err(_) => None,
+    }
+}
+
+/// Bisection in ln η_c over [0.001, 0.05] for the loss factor whose cusp lies at `target` F_n
+/// (the cusp rises with the damping); `None` when the target is not bracketed.
+fn calibrate_loss_factor(base: &Scenario, sigma_um: f64, target: f64) -> Option<f64> {
+    let f = |ln_eta: f64| track_b_cusp_excitation(base, sigma_um, ln_eta.exp()).map(|c| c - target);
+    let (mut lo, mut hi) = (0.001f64.ln(), 0.05f64.ln());
+    let (flo, fhi) = (f(lo)?, f(hi)?);
+    if flo.signum() == fhi.signum() {
+        return None;
+    }
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        let fm = f(mid)?;
+        if fm.signum() == flo.signum() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo < 1e-4 {
+            break;
+        }
+    }
+    Some((0.5 * (lo + hi)).exp())
 }
 
 /// The amplitude spectrum of the steady state of `osc` at Ω = 0.88 from rest (64 periods).
@@ -803,12 +905,12 @@ fn frc_figure(r: &Reproduction, figure: &'static str, what: &str, track: Track) 
             .filter(|c| c.figure == figure && c.track == track && (c.sigma_um - s).abs() < 1e-9)
             .collect();
         let labels: Vec<String> = cases.iter().map(|c| c.legend()).collect();
-        let v: Vec<(&str, &FrcReport)> = labels
+        let v: Vec<(&str, &FrcReport, Option<&HbReport>)> = labels
             .iter()
-            .map(String::as_str)
-            .zip(cases.iter().map(|c| &c.frc))
+            .zip(&cases)
+            .map(|(l, c)| (l.as_str(), &c.frc, c.hb.as_ref().ok()))
             .collect();
-        let mut panel = frc_panel(&sigma_title(s, 0.43), &v);
+        let mut panel = crate::figures::frc_hb_panel(&sigma_title(s, 0.43), &v);
         if track == Track::A && figure == "Fig. 11" {
             panel = panel.with_note("the paper publishes damping laws for water only");
         }
@@ -1290,6 +1392,31 @@ pub fn findings(r: &Reproduction) -> Vec<Finding> {
         });
     }
 
+    for c in r.cusps.iter().filter(|c| (c.sigma_um - 0.5).abs() < 1e-9) {
+        let t = if c.track == Track::A {
+            "track A"
+        } else {
+            "track B"
+        };
+        let (v, d) = match &c.cusp {
+            Ok(k) => match k.cusp_excitation_ratio {
+                Some(f) => (
+                    verdict((f - 1.06).abs() <= 0.05 * 1.06),
+                    format!(
+                        "harmonic-balance cusp at F_n = {f:.4} (Ω = {:.4})",
+                        k.cusp_omega
+                    ),
+                ),
+                None => (
+                    Verdict::NotComparable,
+                    "the cusp's F_n is unknown".to_owned(),
+                ),
+            },
+            Err(e) => (Verdict::NotComparable, e.clone()),
+        };
+        out.push(Finding { item: "Fig. 10", claim: "the smallest excitation with two coexisting responses (the cusp) at σ = 0.5 µm is F_n = 1.06".into(), track: t, verdict: v, detail: d });
+    }
+
     // Fig. 11
     for track in [Track::A, Track::B] {
         let t = if track == Track::A {
@@ -1349,6 +1476,10 @@ pub fn jump_rows(r: &Reproduction) -> Vec<Vec<String>> {
                 fmt_opt(c.frc.peak_up.map(|p| p.s1), 4),
                 fmt_opt(c.frc.peak_down.map(|p| p.s1), 4),
                 c.frc.contact_loss_points.to_string(),
+                c.hb.as_ref()
+                    .map_or_else(|e| format!("– ({e})"), |h| fmt_opt(h.jump_up_omega, 6)),
+                c.hb.as_ref()
+                    .map_or_else(|_| "–".to_owned(), |h| fmt_opt(h.jump_down_omega, 6)),
             ]
         })
         .collect()
@@ -1492,6 +1623,8 @@ pub fn write_tables(
             "peak_s1_up",
             "peak_s1_down",
             "contact_loss_points",
+            "hb_jump_up_omega",
+            "hb_jump_down_omega",
         ],
         jump_rows(r),
     )?;
@@ -1640,9 +1773,31 @@ pub fn report_markdown(
     m.push_str("\n## Fig. 5 and Fig. 6\n\n`fig05_force_deflection.svg`: computed points and our fit (track B) with the paper's Table 2 law dotted over the same deflections. `fig06_damping.svg`: (a, b) the printed damping model with the Table 3 law dotted, (c, d) the solid-only model and its fit.\n");
     m.push_str("\n## Fig. 7 — natural frequency (`fig07_natural_frequency.svg`)\n\nEq. 36 (lines) and the numerical backbone of Eq. 23 (circles) over Z0 ∈ [−0.5, 0.5]. Eq. 36 is exact through Z0³; its error grows like Z0⁴ (the dynamics crate's tests measure the slope), and it departs visibly beyond |Z0| ≈ 0.2. The paper's two readings of the media (MODEL.md §7.7): §4.1 says water varies most, the conclusions say oil; Table 2 gives α = 4.076 for water where §4.1 gives 3.796 — panel (b) draws both.\n");
     m.push_str("\n## Fig. 8 — spectra (`fig08_spectra.svg`)\n\nσ/R = 9.3e-7 at 200 km/h (the paper's U = 5.7e-13; ours 5.88e-13) and 250 km/h (7.1e-13; ours 7.35e-13), Ω = 0.88, from rest.\n");
-    m.push_str("\n## Figs. 9–11 — frequency response (`fig09_…`, `fig10_…`, `fig11_…`, `_track_a` and `_track_b`; `fig09_11_jumps.csv`)\n\nUp and down RK4 sweeps of the Taylor model over Ω ∈ [0.6, 1.2]; jumps by the MODEL.md §5.4 rule on the grid.\n\n| figure | track | σ (µm) | case | jump up Ω | jump down Ω | peak S1 up | peak S1 down | contact-loss points |\n|---|---|---|---|---|---|---|---|---|\n");
+    m.push_str("\n## Figs. 9–11 — frequency response (`fig09_…`, `fig10_…`, `fig11_…`, `_track_a` and `_track_b`; `fig09_11_jumps.csv`)\n\nUp and down RK4 sweeps of the Taylor model over Ω ∈ [0.6, 1.2] (symbols; jumps by the MODEL.md §5.4 rule on the grid), and the harmonic-balance branch of the same oscillator (H = 7; lines, stable solid, unstable dashed; folds ✕, located to 1e-8, which give the exact jump frequencies).\n\n| figure | track | σ (µm) | case | jump up Ω (sweep) | jump down Ω (sweep) | peak S1 up | peak S1 down | contact-loss points | jump up Ω (HB fold) | jump down Ω (HB fold) |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for row in jump_rows(r) {
         m.push_str(&format!("| {} |\n", row.join(" | ")));
+    }
+    m.push_str("\n## The cusp of bistability (issue 6)\n\nHarmonic balance (H = 7) with the folds continued in (Ω, F) down to where they meet: below the cusp the response is single-valued, above it two stable responses coexist between the fold frequencies. The paper states that σ = 0.5 µm turns bistable for F_n ≥ 1.06 (Fig. 10).\n\n| track | σ (µm) | cusp F (dimensionless) | cusp F_n | cusp Ω |\n|---|---|---|---|---|\n");
+    for c in &r.cusps {
+        let t = match c.track {
+            Track::A => "A",
+            Track::B => "B",
+        };
+        match &c.cusp {
+            Ok(k) => m.push_str(&format!(
+                "| {t} | {} | {:.4e} | {} | {:.5} |\n",
+                c.sigma_um,
+                k.cusp_force,
+                fmt_opt(k.cusp_excitation_ratio, 4),
+                k.cusp_omega
+            )),
+            Err(e) => m.push_str(&format!("| {t} | {} | – | – | – ({e}) |\n", c.sigma_um)),
+        }
+    }
+    m.push_str("\nWhy they differ: with the paper's own fits (track A) the net linear damping ζ1 + ζ2 of σ = 0.5 µm is only 0.0022 (the negative b of Table 3 nearly cancels the positive c δ^n), so folds appear at a forcing twenty times smaller than the paper's threshold; the sweeps at F_n = 1 already jump (Fig. 9, track A). Track B's solid-only damping (η_c = 0.05, chosen: not published) is stronger, and its cusp lies above F_n = 1 or beyond the fold window.");
+    match r.loss_factor_for_paper_threshold {
+        Some(eta) => m.push_str(&format!(" For what it is worth, a solid loss factor η_c = {eta:.4} puts track B's σ = 0.5 µm cusp at the paper's F_n = 1.06 (bisection in η_c); the paper does not publish η_c.\n")),
+        None => m.push_str(" No solid loss factor in [0.001, 0.05] puts track B's σ = 0.5 µm cusp at F_n = 1.06.\n"),
     }
     if !r.notes.is_empty() {
         m.push_str("\n## Notes from the pipeline\n\n");

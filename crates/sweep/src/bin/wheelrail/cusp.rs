@@ -17,7 +17,9 @@ pub struct CuspArgs {
     #[command(flatten)]
     oscillator: DimensionlessArgs,
     /// Upper end of the fold curves, in the dimensionless F (F = 0.007 is about F_n = 1 for the
-    /// paper's cases).
+    /// paper's cases). The fold curves start from the folds of the branch at this forcing: keep it
+    /// below the forcing where contact loss cuts the branch, or the curves may start from the
+    /// folds contact loss creates and meet at a second, larger cusp.
     #[arg(long, value_name = "F", allow_negative_numbers = true)]
     force_max: Option<f64>,
     #[command(flatten)]
