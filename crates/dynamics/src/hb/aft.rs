@@ -233,19 +233,8 @@ impl Samples {
     pub(crate) fn eval_model<M: Oscillator>(&mut self, model: &M) -> Result<(), EvalFailure> {
         let mut separated = false;
         for j in 0..self.z.len() {
-            let (z, v) = (self.z[j], self.v[j]);
-            if !(z.is_finite() && v.is_finite()) {
-                return Err(EvalFailure::NonFinite);
-            }
-            match model.regime(z, v) {
-                Regime::Undefined => return Err(EvalFailure::Undefined { z }),
-                Regime::Separated => separated = true,
-                Regime::Contact => {}
-            }
-            let (g, p, q) = model.g_and_jacobian(z, v);
-            if !(g.is_finite() && p.is_finite() && q.is_finite()) {
-                return Err(EvalFailure::NonFinite);
-            }
+            let (g, p, q, sep) = eval_sample(model, self.z[j], self.v[j])?;
+            separated |= sep;
             self.g[j] = g;
             self.p[j] = p;
             self.q[j] = q;
@@ -338,4 +327,27 @@ mod tests {
             }
         }
     }
+}
+
+/// `(g, ∂g/∂Z, ∂g/∂Z', separated)` at one sample `(z, v)`, or why the model cannot be evaluated
+/// there (shared by the harmonic-balance residual and the monodromy integration).
+#[inline]
+pub(crate) fn eval_sample<M: Oscillator>(
+    model: &M,
+    z: f64,
+    v: f64,
+) -> Result<(f64, f64, f64, bool), EvalFailure> {
+    if !(z.is_finite() && v.is_finite()) {
+        return Err(EvalFailure::NonFinite);
+    }
+    let separated = match model.regime(z, v) {
+        Regime::Undefined => return Err(EvalFailure::Undefined { z }),
+        Regime::Separated => true,
+        Regime::Contact => false,
+    };
+    let (g, p, q) = model.g_and_jacobian(z, v);
+    if !(g.is_finite() && p.is_finite() && q.is_finite()) {
+        return Err(EvalFailure::NonFinite);
+    }
+    Ok((g, p, q, separated))
 }

@@ -15,7 +15,7 @@
 
 use rustfft::num_complex::Complex;
 
-use crate::model::{Oscillator, Regime};
+use crate::model::Oscillator;
 
 use super::aft::{EvalFailure, Transform};
 
@@ -73,19 +73,9 @@ impl Floquet {
         let mut separated = false;
         let mut q_sum = 0.0;
         for j in 0..l {
-            let (z, v) = (self.z[j], self.v[j]);
-            if !(z.is_finite() && v.is_finite()) {
-                return Err(EvalFailure::NonFinite);
-            }
-            match model.regime(z, v) {
-                Regime::Undefined => return Err(EvalFailure::Undefined { z }),
-                Regime::Separated => separated = true,
-                Regime::Contact => {}
-            }
-            let (_, p, q) = model.g_and_jacobian(z, v);
-            if !(p.is_finite() && q.is_finite()) {
-                return Err(EvalFailure::NonFinite);
-            }
+            let z = self.z[j];
+            let (_, p, q, sep) = super::aft::eval_sample(model, z, self.v[j])?;
+            separated |= sep;
             self.p[j] = p;
             self.q[j] = q;
             q_sum += q;
