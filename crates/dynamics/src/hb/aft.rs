@@ -259,6 +259,29 @@ impl Samples {
     }
 }
 
+/// `(g, ∂g/∂Z, ∂g/∂Z', separated)` at one sample `(z, v)`, or why the model cannot be evaluated
+/// there (shared by the harmonic-balance residual and the monodromy integration).
+#[inline]
+pub(crate) fn eval_sample<M: Oscillator>(
+    model: &M,
+    z: f64,
+    v: f64,
+) -> Result<(f64, f64, f64, bool), EvalFailure> {
+    if !(z.is_finite() && v.is_finite()) {
+        return Err(EvalFailure::NonFinite);
+    }
+    let separated = match model.regime(z, v) {
+        Regime::Undefined => return Err(EvalFailure::Undefined { z }),
+        Regime::Separated => true,
+        Regime::Contact => false,
+    };
+    let (g, p, q) = model.g_and_jacobian(z, v);
+    if !(g.is_finite() && p.is_finite() && q.is_finite()) {
+        return Err(EvalFailure::NonFinite);
+    }
+    Ok((g, p, q, separated))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -327,27 +350,4 @@ mod tests {
             }
         }
     }
-}
-
-/// `(g, ∂g/∂Z, ∂g/∂Z', separated)` at one sample `(z, v)`, or why the model cannot be evaluated
-/// there (shared by the harmonic-balance residual and the monodromy integration).
-#[inline]
-pub(crate) fn eval_sample<M: Oscillator>(
-    model: &M,
-    z: f64,
-    v: f64,
-) -> Result<(f64, f64, f64, bool), EvalFailure> {
-    if !(z.is_finite() && v.is_finite()) {
-        return Err(EvalFailure::NonFinite);
-    }
-    let separated = match model.regime(z, v) {
-        Regime::Undefined => return Err(EvalFailure::Undefined { z }),
-        Regime::Separated => true,
-        Regime::Contact => false,
-    };
-    let (g, p, q) = model.g_and_jacobian(z, v);
-    if !(g.is_finite() && p.is_finite() && q.is_finite()) {
-        return Err(EvalFailure::NonFinite);
-    }
-    Ok((g, p, q, separated))
 }
