@@ -233,7 +233,8 @@ impl<'a, M: Oscillator> Engine<'a, M> {
         let forcing = &self.forcing[..];
         let basis = self.basis.rows();
         let mut period_start = start;
-        for p in 0..periods {
+        let mut stop = None;
+        'periods: for p in 0..periods {
             period_start = State { z, v };
             for (j, row) in basis.iter().enumerate() {
                 sums.add(z, row);
@@ -250,39 +251,21 @@ impl<'a, M: Oscillator> Engine<'a, M> {
                     }
                     Err(z_bad) => {
                         let tau = (p * n + j) as f64 * h;
-                        return Block {
-                            end: State { z, v },
-                            sums,
-                            z_min,
-                            z_max,
-                            poincare_change: f64::INFINITY,
-                            separated,
-                            steps,
-                            rejected_steps: 0,
-                            stop: Some(if z_bad.is_nan() {
-                                Stop::Diverged { tau }
-                            } else {
-                                Stop::ContactLoss { tau, z: z_bad }
-                            }),
-                        };
+                        stop = Some(if z_bad.is_nan() {
+                            Stop::Diverged { tau }
+                        } else {
+                            Stop::ContactLoss { tau, z: z_bad }
+                        });
+                        break 'periods;
                     }
                 }
                 steps += 1;
             }
             if !(z.is_finite() && v.is_finite() && z.abs() <= self.cfg.divergence_bound) {
-                return Block {
-                    end: State { z, v },
-                    sums,
-                    z_min,
-                    z_max,
-                    poincare_change: f64::INFINITY,
-                    separated,
-                    steps,
-                    rejected_steps: 0,
-                    stop: Some(Stop::Diverged {
-                        tau: ((p + 1) * n) as f64 * h,
-                    }),
-                };
+                stop = Some(Stop::Diverged {
+                    tau: ((p + 1) * n) as f64 * h,
+                });
+                break;
             }
         }
         let end = State { z, v };
@@ -291,11 +274,16 @@ impl<'a, M: Oscillator> Engine<'a, M> {
             sums,
             z_min,
             z_max,
-            poincare_change: self.poincare_change(period_start, end),
+            // a run that stopped has no meaningful last Poincaré step
+            poincare_change: if stop.is_some() {
+                f64::INFINITY
+            } else {
+                self.poincare_change(period_start, end)
+            },
             separated,
             steps,
             rejected_steps: 0,
-            stop: None,
+            stop,
         }
     }
 

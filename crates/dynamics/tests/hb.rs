@@ -80,9 +80,12 @@ proptest! {
     #[test]
     fn linear_points_match_the_closed_form(zeta in 0.005_f64..0.5, omega in 0.2_f64..3.0,
                                           force in 1e-4_f64..0.1) {
+        let exact = linear_s1(force, zeta, omega);
+        // the Taylor model's (1+Z)^n is undefined once the orbit reaches 1 + Z ≤ 0 (contact
+        // loss, a typed error): the closed form applies to orbits that stay in contact
+        prop_assume!(exact < 0.9);
         let model = TaylorModel::new(PowerLawParams::new(1.0, 0.0, zeta, 0.0, 1.0).unwrap());
         let p = hb_solve(&model, force, omega, None, &HbSettings::default()).unwrap();
-        let exact = linear_s1(force, zeta, omega);
         prop_assert!(((p.s1 - exact) / exact).abs() < 1e-12);
         prop_assert!(p.stable);
     }
