@@ -341,3 +341,32 @@ impl SweepArgs {
         }
     }
 }
+
+/// The flags of the chain mode of `frc` and `cusp`: the scenario, its characteristic curve and the
+/// dynamics settings.
+#[derive(Args, Debug, Clone, Default)]
+pub struct ChainArgs {
+    #[command(flatten)]
+    pub sweep: SweepArgs,
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub characteristic: CharacteristicArgs,
+}
+
+impl ChainArgs {
+    /// The default scenario with every flag of the three groups applied.
+    pub fn scenario(&self) -> Scenario {
+        let mut s = self.scenario.scenario();
+        self.characteristic.apply(&mut s);
+        self.sweep.apply(&mut s);
+        s
+    }
+
+    /// The first scenario or characteristic flag given (the sweep flags apply in both modes).
+    pub fn first_given(&self) -> Option<&'static str> {
+        self.scenario
+            .first_given()
+            .or(self.characteristic.first_given())
+    }
+}

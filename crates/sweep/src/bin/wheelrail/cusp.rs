@@ -3,7 +3,7 @@
 use clap::Args;
 use wheelrail_sweep::cusp;
 
-use crate::args::{CharacteristicArgs, ScenarioArgs, SweepArgs};
+use crate::args::ChainArgs;
 use crate::frc::{DimensionlessArgs, dimensionless, oscillator};
 use crate::output::{Failure, print_json};
 
@@ -23,24 +23,18 @@ pub struct CuspArgs {
     #[arg(long, value_name = "F", allow_negative_numbers = true)]
     force_max: Option<f64>,
     #[command(flatten)]
-    sweep: SweepArgs,
-    #[command(flatten)]
-    scenario: ScenarioArgs,
-    #[command(flatten)]
-    characteristic: CharacteristicArgs,
+    chain: ChainArgs,
     /// Print exactly one JSON object on stdout instead of the report.
     #[arg(long)]
     json: bool,
 }
 
 pub fn run(a: &CuspArgs) -> Result<(), Failure> {
-    let mut scenario = a.scenario.scenario();
-    a.characteristic.apply(&mut scenario);
-    a.sweep.apply(&mut scenario);
+    let mut scenario = a.chain.scenario();
     if let Some(f) = a.force_max {
         scenario.dynamics.cusp_force_max = f;
     }
-    let d = dimensionless(&a.oscillator, None, &a.scenario, &a.characteristic)?;
+    let d = dimensionless(&a.oscillator, None, &a.chain)?;
     let (osc, source, per_excitation) = oscillator(d, &scenario)?;
     let r = cusp(&osc, &scenario.dynamics, per_excitation, source)?;
     if a.json {

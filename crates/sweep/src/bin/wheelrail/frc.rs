@@ -6,7 +6,7 @@ use wheelrail_sweep::{
     oscillator_of,
 };
 
-use crate::args::{CharacteristicArgs, ScenarioArgs, SweepArgs};
+use crate::args::ChainArgs;
 use crate::output::{Failure, print_json};
 
 /// How the frequency response is computed.
@@ -65,11 +65,7 @@ pub struct FrcArgs {
     #[arg(long, value_enum, default_value_t = Method::Sweep)]
     method: Method,
     #[command(flatten)]
-    sweep: SweepArgs,
-    #[command(flatten)]
-    scenario: ScenarioArgs,
-    #[command(flatten)]
-    characteristic: CharacteristicArgs,
+    chain: ChainArgs,
     /// Print exactly one JSON object on stdout instead of the report.
     #[arg(long)]
     json: bool,
@@ -80,8 +76,7 @@ pub struct FrcArgs {
 pub fn dimensionless(
     a: &DimensionlessArgs,
     force: Option<Option<f64>>,
-    scenario: &ScenarioArgs,
-    characteristic: &CharacteristicArgs,
+    chain: &ChainArgs,
 ) -> Result<Option<OscillatorSpec>, Failure> {
     let mut given = vec![
         ("--alpha", a.alpha),
@@ -116,7 +111,7 @@ pub fn dimensionless(
             ))
         })?);
     }
-    if let Some(flag) = scenario.first_given().or(characteristic.first_given()) {
+    if let Some(flag) = chain.first_given() {
         return Err(Failure::Input(format!(
             "{flag} cannot be combined with the dimensionless flags ({names}): give either the \
              dimensionless parameters or the scenario"
@@ -150,10 +145,8 @@ pub fn oscillator(
 }
 
 pub fn run(a: &FrcArgs) -> Result<(), Failure> {
-    let mut scenario = a.scenario.scenario();
-    a.characteristic.apply(&mut scenario);
-    a.sweep.apply(&mut scenario);
-    let d = dimensionless(&a.oscillator, Some(a.force), &a.scenario, &a.characteristic)?;
+    let scenario = a.chain.scenario();
+    let d = dimensionless(&a.oscillator, Some(a.force), &a.chain)?;
     let (osc, source, _) = oscillator(d, &scenario)?;
     match a.method {
         Method::Sweep => {
