@@ -81,10 +81,10 @@ fn grid_order_progress_and_per_point_failures() {
         1.0f64.to_bits()
     );
     // the printed paper damping is overdamped: the pipeline says so and uses solid-only
-    assert_eq!(ok[0].damping_used, wheelrail_sweep::DampingName::SolidOnly);
-    assert!(ok[0].notes.iter().any(|n| n.contains("overdamped")));
+    assert_eq!(ok[0].chain.damping_used(), "solid-only");
+    assert!(ok[0].chain.notes.iter().any(|n| n.contains("overdamped")));
     // the dimensionless forcing scales with F_n (MODEL.md §5.1)
-    let f = |i: usize| ok[i].oscillator.expect("a damping law").force;
+    let f = |i: usize| ok[i].chain.oscillator.expect("a damping law").force;
     assert!((f(1) / f(0) - 2.0).abs() < 1e-12);
 }
 
@@ -94,4 +94,30 @@ fn empty_grid_list_is_an_error_naming_the_key() {
     s.grid.speed_kmh = Some(vec![]);
     let e = run_grid(&s, &wheelrail_sweep::Silent).expect_err("an empty list");
     assert_eq!(e.key(), Some("grid.speed_kmh"));
+}
+
+/// `[dynamics] method = "hb"` on a grid: every point gets its harmonic-balance branch with
+/// stability and folds (no sweeps), and, when asked, its cusp; the σ = 0.5 µm case (solid-only
+/// damping, track B) is single-valued at F_n = 1, so no fold, and its cusp is an error record.
+#[test]
+fn a_grid_with_harmonic_balance() {
+    let mut s = grid();
+    s.dynamics.method = wheelrail_sweep::Method::Hb;
+    s.dynamics.cusp = true;
+    s.grid.excitation_ratio = Some(vec![1.0]);
+    let runs = run_grid(&s, &wheelrail_sweep::Silent).expect("a valid grid");
+    assert_eq!(runs.len(), 2);
+    for r in &runs {
+        let r = r.as_ref().expect("each point runs");
+        assert!(r.frc.is_none());
+        let hb = r.hb.as_ref().expect("the branch");
+        assert!(hb.branch.len() > 10);
+        assert!(hb.branch.iter().all(|p| p.floquet_max_abs.is_finite()));
+        assert!(
+            hb.diagnostics.max_residual < 1e-8,
+            "{}",
+            hb.diagnostics.max_residual
+        );
+        assert!(r.cusp.is_some());
+    }
 }

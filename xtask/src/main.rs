@@ -2,8 +2,9 @@
 //! subcommand, a small dependency set).
 //!
 //! * `cargo xtask reproduce [--out DIR] [--quick]`: regenerates every table and figure of the
-//!   paper into DIR (default `out/`), with the comparison report; the full run also rewrites
-//!   `docs/reproduction.md`.
+//!   paper into DIR (default `out/`, a results folder with a manifest), with the comparison
+//!   report; the full run also rewrites `docs/reproduction.md`, which a workspace test compares
+//!   with a fresh computation.
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -13,8 +14,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
-use wheelrail_sweep::outputs::write_figure;
-use wheelrail_sweep::paper::{self, ReproduceSettings};
+use wheelrail_paper::{ReproduceSettings, reproduce};
+use wheelrail_sweep::outputs::{OutputDir, Program};
 
 #[derive(Parser)]
 #[command(name = "xtask", about = "Developer tasks for wheelrail")]
@@ -27,7 +28,7 @@ struct Cli {
 enum Task {
     /// Regenerate the paper's tables and figures, with the comparison against the published values.
     Reproduce {
-        /// Output directory.
+        /// Output directory (its previous reproduction is replaced).
         #[arg(long, default_value = "out")]
         out: PathBuf,
         /// A reduced run (coarser grids, fewer cases) for CI; does not touch docs/.
@@ -38,7 +39,7 @@ enum Task {
 
 fn main() -> ExitCode {
     let result = match Cli::parse().command {
-        Task::Reproduce { out, quick } => reproduce(&out, quick),
+        Task::Reproduce { out, quick } => reproduce_into(&out, quick),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -69,69 +70,57 @@ fn command_output(cmd: &str, args: &[&str]) -> String {
         )
 }
 
-fn provenance(quick: bool, seconds: f64) -> BTreeMap<&'static str, String> {
-    let dirty = !command_output("git", &["status", "--porcelain"]).is_empty();
+fn git_revision() -> String {
+    let dirty =
+        !command_output("git", &["status", "--porcelain", "--untracked-files=no"]).is_empty();
+    format!(
+        "{}{}",
+        command_output("git", &["rev-parse", "--short=12", "HEAD"]),
+        if dirty { "-modified" } else { "" }
+    )
+}
+
+fn provenance(
+    program: &Program,
+    quick: bool,
+    base_hash: &str,
+    seconds: f64,
+) -> BTreeMap<&'static str, String> {
     let mut p = BTreeMap::new();
-    p.insert("program", wheelrail_sweep::outputs::PROGRAM.to_owned());
-    p.insert(
-        "git revision",
-        format!(
-            "{}{}",
-            command_output("git", &["rev-parse", "--short=12", "HEAD"]),
-            if dirty {
-                " (with uncommitted changes)"
-            } else {
-                ""
-            }
-        ),
-    );
+    p.insert("program", program.name.clone());
+    p.insert("git revision", program.git_revision.clone());
     p.insert("rustc", command_output("rustc", &["--version"]));
-    p.insert(
-        "mode",
-        if quick {
-            "quick".to_owned()
-        } else {
-            "full".to_owned()
-        },
-    );
-    p.insert(
-        "base scenario hash",
-        wheelrail_sweep::Scenario::default().hash(),
-    );
-    p.insert(
-        "generator fingerprint",
-        paper::generator_fingerprint(&root()),
-    );
+    p.insert("mode", if quick { "quick" } else { "full" }.to_owned());
+    p.insert("base scenario hash", base_hash.to_owned());
     p.insert("compute time", format!("{seconds:.1} s"));
     p
 }
 
-fn reproduce(out: &Path, quick: bool) -> Result<()> {
+fn reproduce_into(out: &Path, quick: bool) -> Result<()> {
     let start = Instant::now();
-    fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     eprintln!(
         "computing the paper's tables and figures ({} run)...",
         if quick { "quick" } else { "full" }
     );
-    let r = paper::reproduce(ReproduceSettings { quick })?;
+    let r = reproduce(ReproduceSettings { quick })?;
     let compute = start.elapsed().as_secs_f64();
     eprintln!("computed in {compute:.1} s; drawing figures...");
-    let figures = paper::figures(&r);
-    let mut files = Vec::new();
-    for (stem, figure) in &figures {
-        files.extend(write_figure(out, stem, figure)?);
+    let program = Program::new(git_revision());
+    let hash = r.inputs.base.hash();
+    let mut dir = OutputDir::create(out, true, program.clone(), &hash)
+        .with_context(|| format!("opening {}", out.display()))?;
+    for (stem, figure) in r.figures() {
+        wheelrail_figures::write_figure(&mut dir, &stem, &figure)?;
     }
-    files.extend(paper::write_tables(out, &r)?);
-    let report = paper::report_markdown(&r, &provenance(quick, compute));
-    let md = out.join("reproduction.md");
-    fs::write(&md, &report).with_context(|| format!("writing {}", md.display()))?;
-    files.push(md);
+    r.write_tables(&mut dir, &program)?;
+    let report = r.report_markdown(&provenance(&program, quick, &hash, compute));
+    dir.write("reproduction.md", report.as_bytes())?;
+    let files = dir.finish()?;
     if !quick {
         let doc = root().join("docs").join("reproduction.md");
         fs::write(&doc, &report).with_context(|| format!("writing {}", doc.display()))?;
-        files.push(doc);
     }
-    print!("{}", paper::summary_text(&r));
+    print!("{}", r.summary_text());
     println!(
         "\nreproduce finished in {:.1} s ({} files in {}); the comparison is in {}",
         start.elapsed().as_secs_f64(),

@@ -27,3 +27,13 @@ pub enum ContactError {
         minimum: f64,
     },
 }
+
+impl From<wheelrail_validate::InvalidValue> for ContactError {
+    fn from(e: wheelrail_validate::InvalidValue) -> Self {
+        ContactError::InvalidInput {
+            field: e.field,
+            value: e.value,
+            reason: e.reason,
+        }
+    }
+}

@@ -46,6 +46,6 @@ mod tail;
 pub use error::ContactError;
 pub use surface::{
     AsperityContact, AsperityField, RoughSurface, SUMMIT_OFFSET_COEFFICIENT,
-    SUMMIT_VARIANCE_COEFFICIENT, equivalent_modulus, positive,
+    SUMMIT_VARIANCE_COEFFICIENT, equivalent_modulus,
 };
 pub use tail::{TailIntegrals, TailOrder, gaussian_density, tail_integral, tail_integral_scaled};

@@ -1,5 +1,7 @@
 //! Summit statistics and the asperity field (MODEL.md §2.1, §2.2, §2.4).
 
+use wheelrail_validate::{poisson_ratio, positive};
+
 use crate::error::ContactError;
 use crate::tail::{TailIntegrals, TailOrder, tail_integral};
 
@@ -26,43 +28,9 @@ pub const SUMMIT_OFFSET_COEFFICIENT: f64 = 0.045944;
 pub fn equivalent_modulus(e1_pa: f64, nu1: f64, e2_pa: f64, nu2: f64) -> Result<f64, ContactError> {
     positive("youngs_modulus_1_pa", e1_pa)?;
     positive("youngs_modulus_2_pa", e2_pa)?;
-    poisson("poisson_ratio_1", nu1)?;
-    poisson("poisson_ratio_2", nu2)?;
+    poisson_ratio("poisson_ratio_1", nu1)?;
+    poisson_ratio("poisson_ratio_2", nu2)?;
     Ok(2.0 / ((1.0 - nu1 * nu1) / e1_pa + (1.0 - nu2 * nu2) / e2_pa))
-}
-
-/// Checks that `value` is finite and strictly positive.
-///
-/// # Errors
-/// [`ContactError::InvalidInput`] naming `field` otherwise.
-pub fn positive(field: &'static str, value: f64) -> Result<f64, ContactError> {
-    if !value.is_finite() {
-        Err(ContactError::InvalidInput {
-            field,
-            value,
-            reason: "must be finite",
-        })
-    } else if value <= 0.0 {
-        Err(ContactError::InvalidInput {
-            field,
-            value,
-            reason: "must be positive",
-        })
-    } else {
-        Ok(value)
-    }
-}
-
-fn poisson(field: &'static str, value: f64) -> Result<f64, ContactError> {
-    if value.is_finite() && (0.0..0.5).contains(&value) {
-        Ok(value)
-    } else {
-        Err(ContactError::InvalidInput {
-            field,
-            value,
-            reason: "a Poisson ratio must lie in [0, 0.5)",
-        })
-    }
 }
 
 /// A Greenwood–Williamson rough surface: Gaussian heights of standard deviation σ, spherical

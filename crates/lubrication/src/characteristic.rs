@@ -1,11 +1,16 @@
 //! The force–deflection and damping characteristics of the interface, and their power-law fits
 //! (MODEL.md §4, Eqs. 12–19).
+//!
+//! The work is split in two so that a pipeline pays for the load-sharing solves once:
+//! [`characterize`] solves the load sharing along the load window and fits the stiffness law;
+//! [`Characteristic::damping`] then evaluates a damping model along the same curve and fits its
+//! law, as often as there are damping models to compare.
 
-use wheelrail_contact::positive;
 use wheelrail_fitting::{
     FitError, OffsetPowerLawFit, OffsetPowerLawSettings, PowerLawFit, PowerLawSettings,
     fit_offset_power_law, fit_power_law,
 };
+use wheelrail_validate::{finite, non_negative, positive};
 
 use crate::error::LubricationError;
 use crate::loadshare::{LoadShareSettings, LubricatedContact};
@@ -37,7 +42,7 @@ impl SystemParams {
     /// Checks every field.
     ///
     /// # Errors
-    /// [`LubricationError::InvalidInput`] (through the contact crate's check) naming the field.
+    /// [`LubricationError::InvalidInput`] naming the field.
     pub fn validate(&self) -> Result<(), LubricationError> {
         positive("mass_kg", self.mass_kg)?;
         positive("gravity_m_per_s2", self.gravity_m_per_s2)?;
@@ -55,21 +60,9 @@ impl SystemParams {
     }
 }
 
-pub(crate) fn non_negative(field: &'static str, value: f64) -> Result<f64, LubricationError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(LubricationError::InvalidInput {
-            field,
-            value,
-            reason: "must be finite and non-negative",
-        })
-    }
-}
-
 /// How the undeformed gap z0 is fixed (Eq. 12: z_a = z0 − h).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case", tag = "rule")]
+#[serde(rename_all = "kebab-case", tag = "rule", deny_unknown_fields)]
 pub enum Z0Rule {
     /// z0 = the film thickness at the wheel's own weight m g (MODEL.md §4.1, the default).
     FilmAtWheelWeight,
@@ -86,8 +79,11 @@ pub enum Z0Rule {
 }
 
 /// The damping model along the characteristic curve (MODEL.md §4.2).
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case", tag = "model")]
+///
+/// In a scenario file a model without parameters may be written by its name,
+/// `damping = "solid-only"`, or as a table, `damping = { model = "solid-only" }`; the `given` law
+/// needs the table, `{ model = "given", c = …, n = …, b = … }`. It is written back as a table.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum DampingModel {
     /// Eqs. 14–17 exactly as printed: C_t = η_c (m K_a)^{1/2} + (3/5) (A_n − A_a)³/A_a · μ0/(π h³).
     /// With A_n = 0.01 m² the liquid term is of order 1e12 N·s/m (MODEL.md §4.2).
@@ -106,13 +102,126 @@ pub enum DampingModel {
 }
 
 impl DampingModel {
-    /// The model's name as used on the command line.
+    /// Every model's name, as written in files and on the command line.
+    pub const NAMES: [&'static str; 3] = ["paper", "solid-only", "given"];
+
+    /// The model's name.
     pub fn name(&self) -> &'static str {
         match self {
             DampingModel::Paper => "paper",
             DampingModel::SolidOnly => "solid-only",
             DampingModel::Given { .. } => "given",
         }
+    }
+
+    /// The model called `name` with the parameters `c`, `n`, `b` where it takes them.
+    ///
+    /// # Errors
+    /// A one-line reason for an unknown name, a missing parameter of `given`, or a parameter
+    /// given to a model that takes none.
+    pub fn from_parts(
+        name: &str,
+        c: Option<f64>,
+        n: Option<f64>,
+        b: Option<f64>,
+    ) -> Result<Self, String> {
+        let model = match name {
+            "paper" => DampingModel::Paper,
+            "solid-only" => DampingModel::SolidOnly,
+            "given" => {
+                let need = |key: &str, v: Option<f64>| {
+                    v.ok_or_else(|| {
+                        format!(
+                            "the given damping law C_t = c z^n + b needs `{key}` (with c, n and b)"
+                        )
+                    })
+                };
+                return Ok(DampingModel::Given {
+                    c: need("c", c)?,
+                    n: need("n", n)?,
+                    b: need("b", b)?,
+                });
+            }
+            other => {
+                return Err(format!(
+                    "unknown damping model `{other}` (expected {})",
+                    Self::NAMES.join(", ")
+                ));
+            }
+        };
+        match [("c", c), ("n", n), ("b", b)]
+            .iter()
+            .find(|(_, v)| v.is_some())
+        {
+            Some((key, _)) => Err(format!(
+                "`{key}` is only used by the given damping law (model = \"given\")"
+            )),
+            None => Ok(model),
+        }
+    }
+}
+
+/// Reads a damping model from its name or from a table `{ model = …, c = …, n = …, b = … }`,
+/// with errors that name the unknown key or value.
+struct DampingVisitor;
+
+impl<'de> serde::de::Visitor<'de> for DampingVisitor {
+    type Value = DampingModel;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "a damping model name ({}) or a table {{ model = \"given\", c = …, n = …, b = … }}",
+            DampingModel::NAMES.join(", ")
+        )
+    }
+
+    fn visit_str<E: serde::de::Error>(self, name: &str) -> Result<DampingModel, E> {
+        DampingModel::from_parts(name, None, None, None).map_err(E::custom)
+    }
+
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<DampingModel, A::Error> {
+        use serde::de::Error;
+        let (mut name, mut c, mut n, mut b): (Option<String>, _, _, _) = (None, None, None, None);
+        while let Some(key) = map.next_key::<String>()? {
+            let slot = match key.as_str() {
+                "model" => {
+                    name = Some(map.next_value()?);
+                    continue;
+                }
+                "c" => &mut c,
+                "n" => &mut n,
+                "b" => &mut b,
+                other => {
+                    return Err(A::Error::unknown_field(other, &["model", "c", "n", "b"]));
+                }
+            };
+            *slot = Some(map.next_value::<f64>()?);
+        }
+        let name = name.ok_or_else(|| A::Error::missing_field("model"))?;
+        DampingModel::from_parts(&name, c, n, b).map_err(A::Error::custom)
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for DampingModel {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(DampingVisitor)
+    }
+}
+
+impl serde::Serialize for DampingModel {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let params = match *self {
+            DampingModel::Given { c, n, b } => vec![("c", c), ("n", n), ("b", b)],
+            _ => Vec::new(),
+        };
+        let mut m = s.serialize_map(Some(1 + params.len()))?;
+        m.serialize_entry("model", self.name())?;
+        for (k, v) in params {
+            m.serialize_entry(k, &v)?;
+        }
+        m.end()
     }
 }
 
@@ -127,8 +236,6 @@ pub struct CharacteristicSettings {
     pub window_high_factor: f64,
     /// Number of loads, a geometric sequence with both ends included.
     pub points: usize,
-    /// The damping model.
-    pub damping: DampingModel,
     /// The load-sharing solve at each load.
     pub load_share: LoadShareSettings,
     /// The stiffness fit (Eq. 12).
@@ -144,7 +251,6 @@ impl Default for CharacteristicSettings {
             window_low_factor: 0.1,
             window_high_factor: 3.0,
             points: 40,
-            damping: DampingModel::Paper,
             load_share: LoadShareSettings::default(),
             stiffness_fit: PowerLawSettings::default(),
             damping_fit: OffsetPowerLawSettings::default(),
@@ -152,7 +258,7 @@ impl Default for CharacteristicSettings {
     }
 }
 
-/// One point of the characteristic curve.
+/// One point of the characteristic curve: the load sharing at one load.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct CurvePoint {
     /// Contact force F_k = the load (N).
@@ -167,14 +273,32 @@ pub struct CurvePoint {
     pub asperity_stiffness_n_per_m: f64,
     /// Real contact area A_a (m²).
     pub real_area_m2: f64,
-    /// Solid damping C_a = η_c (m K_a)^{1/2} (N·s/m).
-    pub solid_damping_n_s_per_m: f64,
-    /// Liquid damping C_l of Eq. 16 (N·s/m); 0 unless the damping model is `paper`.
-    pub liquid_damping_n_s_per_m: f64,
-    /// Total damping C_t of the chosen model (N·s/m).
-    pub damping_n_s_per_m: f64,
     /// Load-sharing iterations at this load.
     pub iterations: u64,
+}
+
+/// The interface characteristic: the curve and its stiffness law.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Characteristic {
+    /// The undeformed gap z0 (m).
+    pub z0_m: f64,
+    /// The load that fixed z0 (N), `None` when z0 was given.
+    pub reference_load_n: Option<f64>,
+    /// The curve, in increasing load.
+    pub curve: Vec<CurvePoint>,
+    /// Eq. 12: F_k = k z_a^α.
+    pub stiffness_fit: PowerLawFit,
+}
+
+/// The damping of one model at one point of the curve (N·s/m).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct DampingPoint {
+    /// Solid damping C_a = η_c (m K_a)^{1/2}.
+    pub solid_damping_n_s_per_m: f64,
+    /// Liquid damping: C_l of Eq. 16 for the `paper` model, 0 for the others.
+    pub liquid_damping_n_s_per_m: f64,
+    /// Total damping C_t of the model.
+    pub damping_n_s_per_m: f64,
 }
 
 /// The damping law C_t = c z_a^n + b along the curve: fitted, or given by the user.
@@ -190,27 +314,22 @@ pub struct DampingLaw {
     pub fit: Option<OffsetPowerLawFit>,
 }
 
-/// The interface characteristics: the curve and the fitted laws.
+/// One damping model along the curve of a [`Characteristic`], and its law.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct Characteristic {
-    /// The undeformed gap z0 (m).
-    pub z0_m: f64,
-    /// The load that fixed z0 (N), `None` when z0 was given.
-    pub reference_load_n: Option<f64>,
-    /// The damping model of the curve.
-    pub damping_model: DampingModel,
-    /// The curve, in increasing load.
-    pub curve: Vec<CurvePoint>,
-    /// Eq. 12: F_k = k z_a^α.
-    pub stiffness_fit: PowerLawFit,
-    /// Eq. 18: C_t = c z_a^n + b, or the fit's error when the damping curve cannot be fitted by
-    /// that law (for example when the profile minimum lies on a bound of n). Serialised as the
-    /// law, or as `{"error": "..."}`.
+pub struct DampingCurve {
+    /// The model (serialised flat: `model` and its parameters).
+    #[serde(flatten)]
+    pub model: DampingModel,
+    /// The damping at each point of the curve, in the curve's order.
+    pub points: Vec<DampingPoint>,
+    /// Eq. 18: C_t = c z_a^n + b, or the fit's error when no such law follows the curve (for
+    /// example when the profile minimum lies on a bound of n). Serialised as the law, or as
+    /// `{"error": "..."}`.
     #[serde(serialize_with = "serialize_damping")]
-    pub damping: Result<DampingLaw, FitError>,
+    pub law: Result<DampingLaw, FitError>,
 }
 
-/// Computes the characteristic curve of `contact` for `system` and fits Eqs. 12 and 18.
+/// Solves the load sharing along the load window of `settings` and fits Eq. 12.
 ///
 /// # Errors
 /// * [`LubricationError::InvalidWindow`] for an empty, inverted or too short window, or one that
@@ -235,20 +354,7 @@ pub fn characterize(
         }
         Z0Rule::Given { z0_m } => (positive("z0_m", z0_m)?, None),
     };
-    if let DampingModel::Given { c, n, b } = settings.damping {
-        for (field, v) in [("damping_c", c), ("damping_n", n), ("damping_b", b)] {
-            if !v.is_finite() {
-                return Err(LubricationError::InvalidInput {
-                    field,
-                    value: v,
-                    reason: "must be finite",
-                });
-            }
-        }
-    }
     let field = contact.field();
-    let mu0 = contact.medium().inlet_viscosity_pa_s();
-    let a_n = field.nominal_area_m2();
     let n_pts = settings.points;
     let mut curve = Vec::with_capacity(n_pts);
     for i in 0..n_pts {
@@ -272,23 +378,6 @@ pub fn characterize(
             });
         }
         let at = field.at_film_thickness(h);
-        let solid = system.loss_factor * (system.mass_kg * at.stiffness_n_per_m).sqrt();
-        let liquid = match settings.damping {
-            DampingModel::Paper => {
-                let free = a_n - at.real_area_m2;
-                0.6 * free * free * free / at.real_area_m2 * mu0
-                    / (std::f64::consts::PI * h * h * h)
-            }
-            _ => 0.0,
-        };
-        let total = match settings.damping {
-            DampingModel::Paper => solid + liquid,
-            DampingModel::SolidOnly => solid,
-            DampingModel::Given { c, n, b } => c * deflection.powf(n) + b,
-        };
-        if !total.is_finite() {
-            return Err(LubricationError::InfiniteDamping { load_n: load });
-        }
         curve.push(CurvePoint {
             force_n: load,
             deflection_m: deflection,
@@ -296,33 +385,93 @@ pub fn characterize(
             fluid_load_ratio: share.fluid_load_ratio,
             asperity_stiffness_n_per_m: at.stiffness_n_per_m,
             real_area_m2: at.real_area_m2,
-            solid_damping_n_s_per_m: solid,
-            liquid_damping_n_s_per_m: liquid,
-            damping_n_s_per_m: total,
             iterations: share.iterations,
         });
     }
     let z: Vec<f64> = curve.iter().map(|p| p.deflection_m).collect();
     let f: Vec<f64> = curve.iter().map(|p| p.force_n).collect();
-    let ct: Vec<f64> = curve.iter().map(|p| p.damping_n_s_per_m).collect();
     let stiffness_fit = fit_power_law(&z, &f, &settings.stiffness_fit)?;
-    let damping = match settings.damping {
-        DampingModel::Given { c, n, b } => Ok(DampingLaw { c, n, b, fit: None }),
-        _ => fit_offset_power_law(&z, &ct, &settings.damping_fit).map(|fit| DampingLaw {
-            c: fit.c.value,
-            n: fit.n.value,
-            b: fit.b.value,
-            fit: Some(fit),
-        }),
-    };
     Ok(Characteristic {
         z0_m,
         reference_load_n,
-        damping_model: settings.damping,
         curve,
         stiffness_fit,
-        damping,
     })
+}
+
+impl Characteristic {
+    /// The deflections z_a of the curve (m).
+    pub fn deflections_m(&self) -> Vec<f64> {
+        self.curve.iter().map(|p| p.deflection_m).collect()
+    }
+
+    /// The damping of `model` along the curve, and its law fitted with `fit` (or the given law).
+    ///
+    /// # Errors
+    /// [`LubricationError::InfiniteDamping`] where the model is not finite (Eq. 16 divides by the
+    /// real contact area, which vanishes at full film); [`LubricationError::InvalidInput`] for a
+    /// non-finite parameter of a given law or an invalid system. A law that does not follow the
+    /// curve is not an error here: it is the curve's `law`.
+    pub fn damping(
+        &self,
+        contact: &LubricatedContact,
+        system: &SystemParams,
+        model: &DampingModel,
+        fit: &OffsetPowerLawSettings,
+    ) -> Result<DampingCurve, LubricationError> {
+        system.validate()?;
+        if let DampingModel::Given { c, n, b } = *model {
+            finite("damping_c", c)?;
+            finite("damping_n", n)?;
+            finite("damping_b", b)?;
+        }
+        let mu0 = contact.medium().inlet_viscosity_pa_s();
+        let a_n = contact.field().nominal_area_m2();
+        let mut points = Vec::with_capacity(self.curve.len());
+        for p in &self.curve {
+            let solid = system.loss_factor * (system.mass_kg * p.asperity_stiffness_n_per_m).sqrt();
+            let h = p.film_thickness_m;
+            let liquid = match model {
+                DampingModel::Paper => {
+                    let free = a_n - p.real_area_m2;
+                    0.6 * free * free * free / p.real_area_m2 * mu0
+                        / (std::f64::consts::PI * h * h * h)
+                }
+                _ => 0.0,
+            };
+            let total = match *model {
+                DampingModel::Paper => solid + liquid,
+                DampingModel::SolidOnly => solid,
+                DampingModel::Given { c, n, b } => c * p.deflection_m.powf(n) + b,
+            };
+            if !total.is_finite() {
+                return Err(LubricationError::InfiniteDamping { load_n: p.force_n });
+            }
+            points.push(DampingPoint {
+                solid_damping_n_s_per_m: solid,
+                liquid_damping_n_s_per_m: liquid,
+                damping_n_s_per_m: total,
+            });
+        }
+        let law = match *model {
+            DampingModel::Given { c, n, b } => Ok(DampingLaw { c, n, b, fit: None }),
+            _ => {
+                let z = self.deflections_m();
+                let ct: Vec<f64> = points.iter().map(|p| p.damping_n_s_per_m).collect();
+                fit_offset_power_law(&z, &ct, fit).map(|fit| DampingLaw {
+                    c: fit.c.value,
+                    n: fit.n.value,
+                    b: fit.b.value,
+                    fit: Some(fit),
+                })
+            }
+        };
+        Ok(DampingCurve {
+            model: *model,
+            points,
+            law,
+        })
+    }
 }
 
 fn film(

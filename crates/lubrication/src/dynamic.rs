@@ -3,6 +3,8 @@
 use argmin::core::{CostFunction, Executor, State, TerminationReason, TerminationStatus};
 use argmin::solver::brent::BrentRoot;
 
+use wheelrail_validate::{finite, non_negative, positive};
+
 use crate::characteristic::SystemParams;
 use crate::error::LubricationError;
 
@@ -39,6 +41,8 @@ pub struct StaticEquilibrium {
     pub zeta_suspension: f64,
     /// Dimensionless forcing F = F_e/(m ω_s² δ), F_e = F_n m g.
     pub force_amplitude: f64,
+    /// The dimensionless forcing per unit excitation ratio, g/(ω_s² δ): F = F_n times this.
+    pub force_per_excitation_ratio: f64,
     /// The excitation ratio F_n = F_e/(m g).
     pub excitation_ratio: f64,
     /// Stiffness index α.
@@ -101,24 +105,24 @@ pub fn dynamic_parameters(
         finite(field, v)?;
     }
     let eq = static_equilibrium(laws.k, laws.alpha, system, excitation_ratio)?;
-    let two_m_omega = 2.0 * system.mass_kg * eq.natural_frequency_rad_s;
+    let (zeta1, zeta2) = eq.damping_ratios(laws.c, laws.n, laws.b, system);
     Ok(DynamicParameters {
         equilibrium: eq,
-        zeta1: (system.suspension_damping_n_s_per_m + laws.b) / two_m_omega,
-        zeta2: laws.c * eq.static_deflection_m.powf(laws.n) / two_m_omega,
+        zeta1,
+        zeta2,
         damping_index: laws.n,
     })
 }
 
-fn finite(field: &'static str, v: f64) -> Result<f64, LubricationError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(LubricationError::InvalidInput {
-            field,
-            value: v,
-            reason: "must be finite",
-        })
+impl StaticEquilibrium {
+    /// ζ1 = (c1 + b)/(2 m ω_s) and ζ2 = c δ^n/(2 m ω_s) of the damping law C_t = c z^n + b at
+    /// this equilibrium (MODEL.md §5.1).
+    pub fn damping_ratios(&self, c: f64, n: f64, b: f64, system: &SystemParams) -> (f64, f64) {
+        let two_m_omega = 2.0 * system.mass_kg * self.natural_frequency_rad_s;
+        (
+            (system.suspension_damping_n_s_per_m + b) / two_m_omega,
+            c * self.static_deflection_m.powf(n) / two_m_omega,
+        )
     }
 }
 
@@ -136,11 +140,9 @@ pub fn static_equilibrium(
     excitation_ratio: f64,
 ) -> Result<StaticEquilibrium, LubricationError> {
     system.validate()?;
-    finite("k", k)?;
-    finite("alpha", alpha)?;
-    wheelrail_contact::positive("k", k)?;
-    wheelrail_contact::positive("alpha", alpha)?;
-    crate::characteristic::non_negative("excitation_ratio", excitation_ratio)?;
+    positive("k", k)?;
+    positive("alpha", alpha)?;
+    non_negative("excitation_ratio", excitation_ratio)?;
     let (k1, w) = (system.suspension_stiffness_n_per_m, system.static_load_n);
     // δ* ≤ the deflection either spring alone would need: bracket [u_hi − 60, u_hi] in u = ln δ
     let mut u_hi = (w / k).ln() / alpha;
@@ -201,6 +203,7 @@ pub fn static_equilibrium(
         beta_n: contact / total,
         zeta_suspension: system.suspension_damping_n_s_per_m / (2.0 * m * omega),
         force_amplitude: excitation_ratio * system.gravity_m_per_s2 / (omega * omega * delta),
+        force_per_excitation_ratio: system.gravity_m_per_s2 / (omega * omega * delta),
         excitation_ratio,
         alpha,
         iterations,

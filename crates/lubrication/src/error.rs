@@ -95,3 +95,13 @@ pub enum LubricationError {
         reason: &'static str,
     },
 }
+
+impl From<wheelrail_validate::InvalidValue> for LubricationError {
+    fn from(e: wheelrail_validate::InvalidValue) -> Self {
+        LubricationError::InvalidInput {
+            field: e.field,
+            value: e.value,
+            reason: e.reason,
+        }
+    }
+}

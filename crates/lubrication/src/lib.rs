@@ -52,8 +52,8 @@ mod loadshare;
 mod medium;
 
 pub use characteristic::{
-    Characteristic, CharacteristicSettings, CurvePoint, DampingLaw, DampingModel, SystemParams,
-    Z0Rule, characterize,
+    Characteristic, CharacteristicSettings, CurvePoint, DampingCurve, DampingLaw, DampingModel,
+    DampingPoint, SystemParams, Z0Rule, characterize,
 };
 pub use dynamic::{
     DynamicParameters, InterfaceLaws, StaticEquilibrium, dynamic_parameters, static_equilibrium,

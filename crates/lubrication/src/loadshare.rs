@@ -2,7 +2,8 @@
 
 use argmin::core::{CostFunction, Executor, State, TerminationReason, TerminationStatus};
 use argmin::solver::brent::BrentRoot;
-use wheelrail_contact::{AsperityField, positive};
+use wheelrail_contact::AsperityField;
+use wheelrail_validate::positive;
 
 use crate::error::LubricationError;
 use crate::film::{FilmTerms, MoesGroups, MoesInputs};

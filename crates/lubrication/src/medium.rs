@@ -1,5 +1,7 @@
 //! Liquid media (MODEL.md §1).
 
+use wheelrail_validate::{non_negative, positive};
+
 use crate::error::LubricationError;
 
 /// A liquid at the interface: inlet viscosity μ0, density ρ and pressure–viscosity coefficient κ.
@@ -81,15 +83,9 @@ impl Medium {
         density_kg_m3: f64,
         pressure_viscosity_per_pa: f64,
     ) -> Result<Self, LubricationError> {
-        wheelrail_contact::positive("inlet_viscosity_pa_s", inlet_viscosity_pa_s)?;
-        wheelrail_contact::positive("density_kg_m3", density_kg_m3)?;
-        if !(pressure_viscosity_per_pa.is_finite() && pressure_viscosity_per_pa >= 0.0) {
-            return Err(LubricationError::InvalidInput {
-                field: "pressure_viscosity_per_pa",
-                value: pressure_viscosity_per_pa,
-                reason: "must be finite and non-negative",
-            });
-        }
+        positive("inlet_viscosity_pa_s", inlet_viscosity_pa_s)?;
+        positive("density_kg_m3", density_kg_m3)?;
+        non_negative("pressure_viscosity_per_pa", pressure_viscosity_per_pa)?;
         Ok(Medium {
             name: name.into(),
             inlet_viscosity_pa_s,

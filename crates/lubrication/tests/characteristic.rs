@@ -1,8 +1,8 @@
 //! The interface characteristics (MODEL.md §4) and the dimensionless parameters (§5.1).
 use wheelrail_contact::{AsperityField, RoughSurface, equivalent_modulus};
 use wheelrail_lubrication::{
-    CharacteristicSettings, DampingModel, InterfaceLaws, LubricatedContact, LubricationError,
-    MediumPreset, SystemParams, Z0Rule, characterize, dynamic_parameters,
+    CharacteristicSettings, DampingCurve, DampingModel, InterfaceLaws, LubricatedContact,
+    LubricationError, MediumPreset, SystemParams, Z0Rule, characterize, dynamic_parameters,
 };
 
 /// MODEL.md §1 defaults.
@@ -31,22 +31,26 @@ fn contact(sigma_um: f64, speed_kmh: f64) -> LubricatedContact {
     .unwrap()
 }
 
-fn settings(damping: DampingModel) -> CharacteristicSettings {
-    CharacteristicSettings {
-        damping,
-        ..Default::default()
-    }
+fn settings() -> CharacteristicSettings {
+    CharacteristicSettings::default()
+}
+
+/// The curve of `contact` and the damping of `model` along it.
+fn with_damping(
+    contact: &LubricatedContact,
+    model: DampingModel,
+) -> (wheelrail_lubrication::Characteristic, DampingCurve) {
+    let ch = characterize(contact, &system(), &settings()).unwrap();
+    let d = ch
+        .damping(contact, &system(), &model, &settings().damping_fit)
+        .unwrap();
+    (ch, d)
 }
 
 #[test]
 fn curve_is_monotone_in_load_and_spans_the_window() {
     for (s, u) in [(0.2, 200.0), (0.4, 100.0), (0.5, 250.0)] {
-        let ch = characterize(
-            &contact(s, u),
-            &system(),
-            &settings(DampingModel::SolidOnly),
-        )
-        .unwrap();
+        let ch = characterize(&contact(s, u), &system(), &settings()).unwrap();
         let c = &ch.curve;
         assert_eq!(c.len(), 40);
         let ws = system().static_load_n;
@@ -75,12 +79,7 @@ fn curve_is_monotone_in_load_and_spans_the_window() {
 
 #[test]
 fn stiffness_fit_reports_its_true_quality_on_the_curve() {
-    let ch = characterize(
-        &contact(0.4, 200.0),
-        &system(),
-        &settings(DampingModel::Paper),
-    )
-    .unwrap();
+    let ch = characterize(&contact(0.4, 200.0), &system(), &settings()).unwrap();
     let fit = &ch.stiffness_fit;
     // recompute R² of ln F, and the max relative error, from the curve and the fitted law
     let ln_f: Vec<f64> = ch.curve.iter().map(|p| p.force_n.ln()).collect();
@@ -108,22 +107,22 @@ fn stiffness_fit_reports_its_true_quality_on_the_curve() {
 #[test]
 fn each_damping_model() {
     let c = contact(0.4, 200.0);
-    let sys = system();
-    let paper = characterize(&c, &sys, &settings(DampingModel::Paper)).unwrap();
-    let solid = characterize(&c, &sys, &settings(DampingModel::SolidOnly)).unwrap();
+    let (ch, paper) = with_damping(&c, DampingModel::Paper);
+    let (_, solid) = with_damping(&c, DampingModel::SolidOnly);
     let law = DampingModel::Given {
         c: 9.171e4,
         n: -0.2204,
         b: -2.263e6,
     }; // Table 3, 0.4 µm, 200 km/h
-    let given = characterize(&c, &sys, &settings(law)).unwrap();
+    let (_, given) = with_damping(&c, law);
     let a_n = c.field().nominal_area_m2();
     let mu0 = c.medium().inlet_viscosity_pa_s();
-    for ((p, s), g) in paper.curve.iter().zip(&solid.curve).zip(&given.curve) {
+    let points = ch.curve.iter().zip(&paper.points);
+    for (((q, p), s), g) in points.zip(&solid.points).zip(&given.points) {
         // Eq. 15 and Eq. 16 as printed
-        let ca = 0.05 * (413.0 * p.asperity_stiffness_n_per_m).sqrt();
-        let h = p.film_thickness_m;
-        let cl = 3.0 / 5.0 * (a_n - p.real_area_m2).powi(3) / p.real_area_m2 * mu0
+        let ca = 0.05 * (413.0 * q.asperity_stiffness_n_per_m).sqrt();
+        let h = q.film_thickness_m;
+        let cl = 3.0 / 5.0 * (a_n - q.real_area_m2).powi(3) / q.real_area_m2 * mu0
             / (std::f64::consts::PI * h.powi(3));
         assert!((p.solid_damping_n_s_per_m / ca - 1.0).abs() < 1e-14);
         assert!((p.liquid_damping_n_s_per_m / cl - 1.0).abs() < 1e-14);
@@ -134,14 +133,14 @@ fn each_damping_model() {
         assert_eq!(s.liquid_damping_n_s_per_m.to_bits(), 0.0f64.to_bits());
         assert!((s.damping_n_s_per_m / ca - 1.0).abs() < 1e-14);
         // given evaluates the user's law on the curve
-        let z = g.deflection_m;
+        let z = q.deflection_m;
         assert!((g.damping_n_s_per_m - (9.171e4 * z.powf(-0.2204) - 2.263e6)).abs() < 1e-6);
     }
     // the given law is returned as given, not fitted
-    let d = given.damping.as_ref().unwrap();
+    let d = given.law.as_ref().unwrap();
     assert!(d.fit.is_none() && d.c.to_bits() == 9.171e4f64.to_bits());
     // C_a rises with deflection: the solid-only law fits with n > 0 to high quality
-    let d = solid.damping.as_ref().unwrap();
+    let d = solid.law.as_ref().unwrap();
     let q = &d.fit.as_ref().unwrap().quality;
     assert!(
         d.n > 0.0 && q.r_squared > 0.9999,
@@ -151,13 +150,13 @@ fn each_damping_model() {
     );
     // the printed model's C_t falls and then rises along the curve, which no c z^n + b with
     // n in [−3, 3] follows: the fit reports a typed error (the profile minimum on a bound)
-    let ct: Vec<f64> = paper.curve.iter().map(|p| p.damping_n_s_per_m).collect();
+    let ct: Vec<f64> = paper.points.iter().map(|p| p.damping_n_s_per_m).collect();
     let i_min = (0..ct.len())
         .min_by(|&a, &b| ct[a].total_cmp(&ct[b]))
         .unwrap();
     assert!(i_min > 0 && i_min < ct.len() - 1);
     assert!(matches!(
-        paper.damping,
+        paper.law,
         Err(wheelrail_fitting::FitError::MinimumAtBound { .. })
     ));
 }
@@ -273,4 +272,63 @@ fn dynamic_parameters_of_the_papers_case() {
         ));
     }
     assert!(dynamic_parameters(&laws, &sys, -1.0).is_err());
+}
+
+/// The scenario-file forms of a damping model: a name, or a table; the given law needs its three
+/// parameters, and a parameter given to a model without any is refused.
+#[test]
+fn damping_models_read_from_names_and_tables() {
+    #[derive(serde::Deserialize)]
+    struct S {
+        damping: DampingModel,
+    }
+    let read = |text: &str| toml::from_str::<S>(text).map(|s| s.damping);
+    assert_eq!(
+        read("damping = \"solid-only\"").unwrap(),
+        DampingModel::SolidOnly
+    );
+    assert_eq!(
+        read("damping = { model = \"paper\" }").unwrap(),
+        DampingModel::Paper
+    );
+    assert_eq!(
+        read("damping = { model = \"given\", c = 1.0, n = -0.5, b = 2.0 }").unwrap(),
+        DampingModel::Given {
+            c: 1.0,
+            n: -0.5,
+            b: 2.0
+        }
+    );
+    for (text, says) in [
+        ("damping = \"given\"", "needs `c`"),
+        (
+            "damping = { model = \"given\", c = 1.0, n = 2.0 }",
+            "needs `b`",
+        ),
+        (
+            "damping = { model = \"paper\", c = 1.0 }",
+            "only used by the given",
+        ),
+        ("damping = \"viscous\"", "unknown damping model"),
+    ] {
+        let e = read(text).unwrap_err().to_string();
+        assert!(e.contains(says), "{text}: {e}");
+    }
+    assert!(read("damping = { model = \"paper\", q = 1.0 }").is_err());
+    // written back as a table that reads the same
+    for m in [
+        DampingModel::Paper,
+        DampingModel::Given {
+            c: 3.0,
+            n: 1.5,
+            b: -4.0,
+        },
+    ] {
+        #[derive(serde::Serialize)]
+        struct W {
+            damping: DampingModel,
+        }
+        let text = toml::to_string(&W { damping: m }).unwrap();
+        assert_eq!(read(&text).unwrap(), m, "{text}");
+    }
 }

@@ -5,7 +5,7 @@
 //! literal `powf` transcription of the printed formulas written independently here, and from the
 //! trends the paper reports for its Fig. 4.
 use proptest::prelude::*;
-use wheelrail_contact::{AsperityField, ContactError, RoughSurface, equivalent_modulus};
+use wheelrail_contact::{AsperityField, RoughSurface, equivalent_modulus};
 use wheelrail_lubrication::{
     GELINCK_SCHIPPER, LoadShareSettings, LubricatedContact, LubricationError, Medium, MediumPreset,
     MoesInputs, moes_film_thickness_m,
@@ -231,10 +231,10 @@ fn bad_input_and_solver_failures_are_typed_errors() {
     for load in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         assert!(matches!(
             c.load_share(load, &d),
-            Err(LubricationError::Contact(ContactError::InvalidInput {
+            Err(LubricationError::InvalidInput {
                 field: "load_n",
                 ..
-            }))
+            })
         ));
     }
     // a bracket that cannot contain the root: both residuals negative
@@ -280,10 +280,10 @@ fn bad_input_and_solver_failures_are_typed_errors() {
     let field = *c.field();
     assert!(matches!(
         LubricatedContact::new(field, 0.43, 0.015, MediumPreset::Oil.medium(), 0.0),
-        Err(LubricationError::Contact(ContactError::InvalidInput {
+        Err(LubricationError::InvalidInput {
             field: "speed_m_per_s",
             ..
-        }))
+        })
     ));
     assert!("juice".parse::<MediumPreset>().is_err());
     assert_eq!(

@@ -7,9 +7,8 @@ use wheelrail_lubrication::LubricationError;
 #[non_exhaustive]
 pub enum SweepError {
     /// A scenario value is outside its range. `key` is the scenario-file key
-    /// (`section.name`, in the units its name carries); the command line names the flag after the
-    /// key's last part (`surface.sigma_um` ↔ `--sigma-um`).
-    #[error("{key} = {value}: {reason}")]
+    /// (`section.name`, in the units its name carries); the command line names its flag.
+    #[error("{key} = {value:e}: {reason}")]
     InvalidScenario {
         /// The key, as `section.name`.
         key: &'static str,
@@ -17,6 +16,22 @@ pub enum SweepError {
         value: f64,
         /// Why it is rejected.
         reason: String,
+    },
+    /// A count is above its limit ([`crate::limits`]).
+    #[error("{key} = {value}: at most {max} (a guard against runaway work; see docs/usage.md)")]
+    TooMany {
+        /// The key.
+        key: &'static str,
+        /// The count given (for a grid: the product of its list lengths).
+        value: u64,
+        /// The limit.
+        max: u64,
+    },
+    /// A list of the grid is empty.
+    #[error("{key} is an empty list: it would run nothing")]
+    EmptyList {
+        /// The key.
+        key: &'static str,
     },
     /// A value the scenario needs is missing.
     #[error("{key} is missing: {reason}")]
@@ -32,17 +47,23 @@ pub enum SweepError {
     /// The dynamics failed.
     #[error(transparent)]
     Dynamics(#[from] wheelrail_dynamics::DynamicsError),
-    /// The transcription of the paper's values is malformed (a defect of the repository).
-    #[error("the published values (crates/sweep/data/paper/published_values.json): {message}")]
-    PublishedData {
-        /// What is wrong.
-        message: String,
-    },
     /// A damping law is needed for the dynamics but the scenario's damping curve has none.
     #[error("{reason}")]
     NoDampingLaw {
         /// Why, and what to do.
         reason: String,
+    },
+    /// A computed output is not finite: the step and the input that led to it.
+    #[error("{step} gave {quantity} = {value}, which is not finite ({context})")]
+    NonFinite {
+        /// The step of the pipeline.
+        step: &'static str,
+        /// The quantity.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+        /// The inputs that led to it.
+        context: String,
     },
 }
 
@@ -51,8 +72,15 @@ impl SweepError {
     pub fn key(&self) -> Option<&'static str> {
         match self {
             SweepError::InvalidScenario { key, .. }
+            | SweepError::TooMany { key, .. }
+            | SweepError::EmptyList { key }
             | SweepError::MissingScenarioValue { key, .. } => Some(key),
             _ => None,
         }
+    }
+
+    /// Whether the error is about the input (a usage error) rather than a failed computation.
+    pub fn is_input(&self) -> bool {
+        self.key().is_some()
     }
 }

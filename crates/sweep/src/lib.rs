@@ -1,42 +1,53 @@
 //! The wheelrail pipeline: rough contact → load sharing → fitted laws → nonlinear dynamics.
 //!
-//! This crate composes the core crates behind a stable API, and it is the only layer that does
-//! I/O (scenario files, results, plots); the `wheelrail` binary is a thin command line over it.
+//! This crate is the stable library API that composes the core crates (`wheelrail-contact`,
+//! `-lubrication`, `-fitting`, `-dynamics`). It is the lowest layer that touches files: scenario
+//! files in, results folders out. It draws nothing (`wheelrail-figures` does) and knows nothing
+//! of terminals (the `wheelrail` command line does).
 //!
 //! | step | function | report |
 //! |---|---|---|
+//! | a scenario, checked once and converted to SI | [`Problem::new`] | [`Problem`] |
 //! | load sharing at one load (MODEL.md §3) | [`load_share`] | [`LoadShareReport`] |
-//! | characteristic curve, fits, §5.1 parameters (MODEL.md §4) | [`characterize`] | [`CharacterizeReport`] |
+//! | the characteristic curve, Eq. 12's fit and the static equilibrium (MODEL.md §4, §5.1) | [`curve`] | [`CurveReport`] |
+//! | one damping model along that curve and Eq. 18's fit | [`CurveReport::damping`] | [`DampingReport`] |
+//! | both, with the scenario's damping model | [`characterize`] | [`CharacterizeReport`] |
+//! | the dimensionless oscillator of a curve and a damping law | [`OscillatorSpec::of`] | [`OscillatorSpec`] |
 //! | backbone: Eq. 36 beside the numerical one | [`backbone`], [`backbone_symmetric`] | [`BackboneReport`] |
-//! | frequency response from dimensionless parameters | [`frequency_response`] | [`FrcReport`] |
-//! | the same through the whole chain | [`frequency_response_of`] | ([`CharacterizeReport`], [`FrcReport`]) |
-//! | everything for one scenario | [`run_scenario`] | [`RunResult`] |
+//! | up and down sweeps | [`frequency_response`] | [`FrcReport`] |
+//! | the harmonic-balance branch, its stability and folds | [`harmonic_balance`] | [`HbReport`] |
+//! | the cusp of bistability | [`cusp`] | [`CuspReport`] |
+//! | the static chain up to the oscillator, in one pass | [`chain`] | [`Chain`] |
+//! | everything for one scenario | [`run`], [`run_scenario`] | [`RunResult`] |
 //! | a grid of scenarios in parallel, with progress | [`run_grid`] + an [`Observer`] | `Vec<Result<RunResult, _>>` |
-//! | results.json, CSV and plots | [`outputs::write_run_outputs`] | files |
-//! | the paper's tables and figures | [`paper::reproduce`], [`paper::figures`] | [`paper::Reproduction`] |
+//! | a results folder: atomic files, a manifest, a lock | [`outputs::OutputDir`] | files |
+//! | results.json and the CSV tables of a run | [`outputs::write_run_tables`] | files |
 //!
 //! A [`Scenario`] holds every input of MODEL.md §1 in the units users think in (µm, km/h, kN, t),
 //! in sections, each default written once (in the section's `impl Default`, or taken from the
-//! core crate's settings). It converts to SI once and validates, naming the offending key
-//! (`surface.sigma_um`); the command line names the flag after the key (`--sigma-um`). Scenarios
-//! read from TOML files reject unknown keys and report the file, the line or key, and the reason.
+//! core crate's settings), with the core crates' own enums for the damping model, the z0 rule,
+//! the equation of motion and the integrator. [`Problem::new`] checks it once, naming the
+//! offending key (`surface.sigma_um`), and converts it to SI; later steps never check again.
+//! Scenarios read from TOML files reject unknown keys and report the file, the line or key, and
+//! the reason. Every count has an upper limit ([`limits`]).
 //!
 //! ```
-//! use wheelrail_sweep::{Scenario, load_share};
+//! use wheelrail_sweep::{Problem, Scenario, load_share};
 //!
 //! let mut scenario = Scenario::default(); // MODEL.md §1: σ = 0.4 µm, 200 km/h, water, W_s
 //! scenario.surface.sigma_um = 0.3;
-//! let report = load_share(&scenario).unwrap();
+//! let report = load_share(&Problem::new(&scenario).unwrap()).unwrap();
 //! assert!(report.share.fluid_load_ratio > 0.5);
 //! ```
 //!
 //! A grid, in parallel, with the results in grid order:
 //!
 //! ```no_run
-//! use wheelrail_sweep::{DampingName, GridSpec, Scenario, Silent, run_grid};
+//! use wheelrail_lubrication::DampingModel;
+//! use wheelrail_sweep::{GridSpec, Scenario, Silent, run_grid};
 //!
 //! let mut s = Scenario::default();
-//! s.characteristic.damping = DampingName::SolidOnly;
+//! s.characteristic.damping = DampingModel::SolidOnly;
 //! s.grid = GridSpec { sigma_um: Some(vec![0.3, 0.4, 0.5]), ..Default::default() };
 //! for run in run_grid(&s, &Silent).unwrap() {
 //!     let run = run.unwrap();
@@ -47,30 +58,27 @@
 #![warn(missing_docs)]
 
 mod error;
-pub mod figures;
+pub mod limits;
 pub mod outputs;
-pub mod paper;
 mod pipeline;
-pub mod plot;
+mod problem;
 mod report;
 mod response;
 pub mod scenario;
 
 pub use error::SweepError;
-pub use pipeline::{Observer, RunResult, Silent, run_grid, run_scenario};
+pub use pipeline::{Chain, Observer, RunResult, Silent, chain, run, run_grid, run_scenario};
+pub use problem::{DynamicsPlan, OMEGA_MAX, OMEGA_MIN, Problem};
 pub use report::{
-    CharacterizeReport, CurvePointReport, DampingFitReport, LoadShareReport, ParameterErrors,
-    ParameterIntervals, ScenarioSummary, StiffnessFitReport, characterize, load_share,
-    load_share_grid,
+    CharacterizeReport, CurveReport, DampingReport, LoadShareReport, ScenarioSummary, characterize,
+    curve, load_share, load_share_grid,
 };
 pub use response::{
     BackboneReport, BackboneReportPoint, CuspReport, FoldCurvePointReport, FoldReport, FrcReport,
     HbPointReport, HbReport, OscillatorSpec, Peak, backbone, backbone_symmetric, cusp,
-    damping_ratio_at_static_deflection, frequency_response, frequency_response_of,
-    harmonic_balance, oscillator_of,
+    frequency_response, harmonic_balance,
 };
 pub use scenario::{
-    BetaNRule, CharacteristicSpec, CustomMedium, DampingName, DynamicsSpec, ExcitationSpec,
-    GeometrySpec, GridSpec, IntegratorName, MaterialsSpec, MediumSpec, ModelName, OperationSpec,
-    Scenario, SurfaceSpec, VehicleSpec,
+    BetaNRule, CharacteristicSpec, CustomMedium, DynamicsSpec, ExcitationSpec, GeometrySpec,
+    GridSpec, MaterialsSpec, MediumSpec, Method, OperationSpec, Scenario, SurfaceSpec, VehicleSpec,
 };

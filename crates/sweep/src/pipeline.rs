@@ -1,17 +1,19 @@
-//! The whole chain for a scenario or a grid of scenarios: load sharing → characteristic curves →
-//! fits → dynamic parameters → backbone → frequency response.
+//! The whole chain for a scenario or a grid of scenarios, in one pass: load sharing → the
+//! characteristic curve (solved once) → the damping of each model used along it → fits →
+//! dimensionless parameters → backbone → frequency response (sweeps or harmonic balance).
 
 use rayon::prelude::*;
 use serde::Serialize;
+use wheelrail_lubrication::{DampingModel, LubricationError};
 
 use crate::error::SweepError;
-use crate::report::{CharacterizeReport, LoadShareReport, characterize, load_share};
+use crate::problem::Problem;
+use crate::report::{CurveReport, DampingReport, LoadShareReport, curve, load_share};
 use crate::response::{
-    BackboneReport, FrcReport, OscillatorSpec, backbone, damping_ratio_at_static_deflection,
-    frequency_response, oscillator_of,
+    BackboneReport, CuspReport, FrcReport, HbReport, OscillatorSpec, backbone, cusp,
+    frequency_response, harmonic_balance,
 };
-use crate::scenario::{DampingName, Scenario};
-use wheelrail_lubrication::LubricationError;
+use crate::scenario::{Method, Scenario};
 
 /// Progress of a long run. Every method has a no-op default, so a library user pays nothing; the
 /// command line hangs a progress bar on it.
@@ -31,6 +33,33 @@ pub struct Silent;
 
 impl Observer for Silent {}
 
+/// The static chain of one scenario, up to the dimensionless oscillator: everything the dynamics
+/// start from.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Chain {
+    /// The load sharing at the scenario's load (default W_s).
+    pub load_share: LoadShareReport,
+    /// The characteristic curve, its stiffness law and the static equilibrium.
+    pub characteristic: CurveReport,
+    /// The damping the dynamics used: the scenario's model, or `solid-only` where the `paper`
+    /// model is overdamped or has no law and `characteristic.solid_only_if_overdamped` is set.
+    pub damping: DampingReport,
+    /// The scenario's own damping model along the curve, when the dynamics used another and it
+    /// could be computed.
+    pub scenario_damping: Option<DampingReport>,
+    /// What the reader must know (a damping substitution, an overdamped contact, …).
+    pub notes: Vec<String>,
+    /// The dimensionless oscillator (`None` when no damping law exists).
+    pub oscillator: Option<OscillatorSpec>,
+}
+
+impl Chain {
+    /// The name of the damping model the dynamics use.
+    pub fn damping_used(&self) -> &'static str {
+        self.damping.model_name()
+    }
+}
+
 /// Everything the pipeline computed for one scenario.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RunResult {
@@ -40,42 +69,50 @@ pub struct RunResult {
     pub scenario_hash: String,
     /// The scenario, in full.
     pub scenario: Scenario,
-    /// The load sharing at the scenario's load (default W_s).
-    pub load_share: LoadShareReport,
-    /// The characteristic curve and fits with the damping model the dynamics used.
-    pub characteristic: CharacterizeReport,
-    /// The damping model the dynamics used (differs from the scenario's when `paper` is
-    /// overdamped or infinite and `characteristic.solid_only_if_overdamped` is set).
-    pub damping_used: DampingName,
-    /// The characteristic with the scenario's own damping model, when the dynamics used another
-    /// and it could be computed.
-    pub scenario_damping_characteristic: Option<CharacterizeReport>,
-    /// What the reader must know (a damping substitution, an overdamped contact, …).
-    pub notes: Vec<String>,
-    /// The dimensionless oscillator (`None` when no damping law exists).
-    pub oscillator: Option<OscillatorSpec>,
+    /// The static chain: load sharing, the characteristic, the damping, the oscillator.
+    #[serde(flatten)]
+    pub chain: Chain,
     /// The Eq. 36 and numerical backbone at the oscillator's α and β_n.
     pub backbone: Option<BackboneReport>,
-    /// The up and down sweeps.
+    /// The up and down sweeps (method `sweep`).
     pub frc: Option<FrcReport>,
+    /// The harmonic-balance branch with stability and folds (method `hb`).
+    pub hb: Option<HbReport>,
+    /// The cusp of bistability (method `hb` with `dynamics.cusp`), or why there is none.
+    #[serde(serialize_with = "serialize_cusp")]
+    pub cusp: Option<Result<CuspReport, String>>,
 }
 
-/// Runs the whole chain for one scenario (no grid).
-///
-/// # Errors
-/// The first failing step's error (an invalid scenario, a failed solve or fit).
-pub fn run_scenario(scenario: &Scenario) -> Result<RunResult, SweepError> {
-    scenario.validate()?;
-    let load = load_share(scenario)?;
-    let paper = scenario.characteristic.damping == DampingName::Paper;
-    let fallback = paper && scenario.characteristic.solid_only_if_overdamped;
-    let mut notes = Vec::new();
-    let mut used = scenario.clone();
-    used.characteristic.damping = DampingName::SolidOnly;
-    let (characteristic, scenario_damping_characteristic) = match characterize(scenario) {
+fn serialize_cusp<S: serde::Serializer>(
+    c: &Option<Result<CuspReport, String>>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap;
+    match c {
+        None => s.serialize_none(),
+        Some(Ok(r)) => r.serialize(s),
+        Some(Err(e)) => {
+            let mut m = s.serialize_map(Some(1))?;
+            m.serialize_entry("error", e)?;
+            m.end()
+        }
+    }
+}
+
+/// The damping the dynamics use, with the scenario's own when they differ, and the notes that
+/// say why.
+fn damping_used(
+    problem: &Problem,
+    curve: &CurveReport,
+    notes: &mut Vec<String>,
+) -> Result<(DampingReport, Option<DampingReport>), SweepError> {
+    let paper = problem.damping == DampingModel::Paper;
+    let fallback = paper && problem.solid_only_if_overdamped;
+    let solid = || curve.damping(problem, &DampingModel::SolidOnly);
+    match curve.damping(problem, &problem.damping) {
         Ok(own) if paper => {
-            let zeta = damping_ratio_at_static_deflection(&own);
-            let no_law = own.damping_fit.is_none();
+            let zeta = own.damping_ratio_at_static_deflection;
+            let no_law = own.curve.law.is_err();
             if no_law || zeta > 1.0 {
                 notes.push(format!(
                     "the paper's damping (Eqs. 14-17 as printed) gives a damping ratio of \
@@ -94,52 +131,100 @@ pub fn run_scenario(scenario: &Scenario) -> Result<RunResult, SweepError> {
             }
             if (no_law || zeta > 1.0) && fallback {
                 notes.push("the dynamics use solid-only damping (C_t = C_a) instead".to_owned());
-                (characterize(&used)?, Some(own))
+                Ok((solid()?, Some(own)))
             } else {
-                used = scenario.clone();
-                (own, None)
+                Ok((own, None))
             }
         }
-        Ok(own) => {
-            used = scenario.clone();
-            (own, None)
-        }
+        Ok(own) => Ok((own, None)),
         Err(SweepError::Lubrication(LubricationError::InfiniteDamping { load_n })) if fallback => {
             notes.push(format!(
                 "the paper's damping (Eq. 16) is infinite at {:.1} kN, where the film is full \
                  (A_a = 0); the dynamics use solid-only damping (C_t = C_a) instead",
                 load_n / 1e3
             ));
-            (characterize(&used)?, None)
+            Ok((solid()?, None))
         }
-        Err(e) => return Err(e),
-    };
-    let damping_used = used.characteristic.damping;
-    let (oscillator, backbone_report, frc) = match oscillator_of(&used) {
-        Ok((_, osc)) => {
-            let bb = backbone(osc.alpha, osc.beta_n, &used.dynamics)?;
-            let frc = frequency_response(&osc, &used.dynamics, "chain")?;
-            (Some(osc), Some(bb), Some(frc))
-        }
-        Err(SweepError::NoDampingLaw { reason }) => {
-            notes.push(format!("no dynamics: {reason}"));
-            (None, None, None)
-        }
-        Err(e) => return Err(e),
-    };
-    Ok(RunResult {
+        Err(e) => Err(e),
+    }
+}
+
+/// The static chain of one problem: load sharing, the characteristic curve (solved once), the
+/// damping of each model used along it, and the oscillator.
+///
+/// # Errors
+/// The first failing solve or fit (a damping curve without a law is not an error: the chain then
+/// has no oscillator, and a note says why).
+pub fn chain(problem: &Problem) -> Result<Chain, SweepError> {
+    let load = load_share(problem)?;
+    let characteristic = curve(problem)?;
+    let mut notes = Vec::new();
+    let (damping, scenario_damping) = damping_used(problem, &characteristic, &mut notes)?;
+    let oscillator =
+        match OscillatorSpec::of(&characteristic, &damping, problem.dynamics.beta_n_rule) {
+            Ok(osc) => Some(osc),
+            Err(SweepError::NoDampingLaw { reason }) => {
+                notes.push(format!("no dynamics: {reason}"));
+                None
+            }
+            Err(e) => return Err(e),
+        };
+    Ok(Chain {
+        load_share: load,
+        characteristic,
+        damping,
+        scenario_damping,
+        notes,
+        oscillator,
+    })
+}
+
+/// Runs the whole chain for one problem: [`chain`], then the backbone and the frequency response
+/// by the scenario's method.
+///
+/// # Errors
+/// The first failing step's error (a failed solve, fit or continuation).
+pub fn run(problem: &Problem) -> Result<RunResult, SweepError> {
+    let scenario = &problem.scenario;
+    let chain = chain(problem)?;
+    let plan = &problem.dynamics;
+    let mut result = RunResult {
         label: scenario.label(),
         scenario_hash: scenario.hash(),
         scenario: scenario.clone(),
-        load_share: load,
-        characteristic,
-        damping_used,
-        scenario_damping_characteristic,
-        notes,
-        oscillator,
-        backbone: backbone_report,
-        frc,
-    })
+        chain,
+        backbone: None,
+        frc: None,
+        hb: None,
+        cusp: None,
+    };
+    let Some(osc) = result.chain.oscillator else {
+        return Ok(result);
+    };
+    result.backbone = Some(backbone(osc.alpha, osc.beta_n, plan)?);
+    match plan.method {
+        Method::Sweep => result.frc = Some(frequency_response(&osc, plan, "chain")?),
+        Method::Hb => {
+            result.hb = Some(harmonic_balance(&osc, plan, "chain")?);
+            if plan.cusp {
+                let per = result
+                    .chain
+                    .characteristic
+                    .equilibrium
+                    .force_per_excitation_ratio;
+                result.cusp = Some(cusp(&osc, plan, Some(per), "chain").map_err(|e| e.to_string()));
+            }
+        }
+    }
+    Ok(result)
+}
+
+/// Runs the whole chain for one scenario (no grid).
+///
+/// # Errors
+/// An invalid scenario, or the first failing step's error.
+pub fn run_scenario(scenario: &Scenario) -> Result<RunResult, SweepError> {
+    run(&Problem::new(scenario)?)
 }
 
 /// Runs every scenario of `scenario`'s grid in parallel, reporting progress to `observer`.

@@ -2,13 +2,14 @@
 
 use serde::Serialize;
 use wheelrail_dynamics::{
-    BackboneSettings, FreeVibrationOutcome, PowerLawModel, PowerLawParams, SweepResult,
-    taylor_backbone,
+    BackboneSettings, FreeVibrationOutcome, Integrator, ModelKind, PowerLawModel, PowerLawParams,
+    SweepResult, taylor_backbone,
 };
 
 use crate::error::SweepError;
-use crate::report::{CharacterizeReport, characterize};
-use crate::scenario::{BetaNRule, DynamicsSpec, IntegratorName, ModelName, Scenario};
+use crate::problem::DynamicsPlan;
+use crate::report::{CurveReport, DampingReport};
+use crate::scenario::BetaNRule;
 
 /// The dimensionless oscillator of Eq. 22 (MODEL.md §5.1–§5.2).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -34,7 +35,7 @@ impl OscillatorSpec {
     ///
     /// # Errors
     /// [`SweepError::Dynamics`] for invalid parameters (the error names the parameter).
-    pub fn model(&self, model: ModelName) -> Result<PowerLawModel, SweepError> {
+    pub fn model(&self, kind: ModelKind) -> Result<PowerLawModel, SweepError> {
         let params = PowerLawParams::new(
             self.alpha,
             self.damping_index,
@@ -43,11 +44,55 @@ impl OscillatorSpec {
             self.beta_n,
         )?
         .with_zeta_suspension(self.zeta_suspension)?;
-        let kind = match model {
-            ModelName::Taylor => wheelrail_dynamics::ModelKind::Taylor,
-            ModelName::Full => wheelrail_dynamics::ModelKind::Full,
-        };
         Ok(PowerLawModel::new(kind, params))
+    }
+
+    /// The oscillator of a characteristic with one damping law (MODEL.md §5.1), β_n by `rule`.
+    ///
+    /// # Errors
+    /// [`SweepError::NoDampingLaw`] when no law follows the damping curve, with the damping ratio
+    /// the raw curve gives at δ.
+    pub fn of(
+        curve: &CurveReport,
+        damping: &DampingReport,
+        rule: BetaNRule,
+    ) -> Result<Self, SweepError> {
+        let (Ok(law), Some(zeta1), Some(zeta2)) =
+            (&damping.curve.law, damping.zeta1, damping.zeta2)
+        else {
+            let zeta_at_delta = damping.damping_ratio_at_static_deflection;
+            let why = match &damping.curve.law {
+                Err(e) => e.to_string(),
+                Ok(_) => "no law".to_owned(),
+            };
+            return Err(SweepError::NoDampingLaw {
+                reason: format!(
+                    "the {} damping curve cannot be summarised by C_t = c z^n + b ({why}); at the \
+                     static deflection it gives a damping ratio of {zeta_at_delta:.3e}{}; use \
+                     --damping solid-only or --damping given (scenario key \
+                     characteristic.damping)",
+                    damping.model_name(),
+                    if zeta_at_delta > 1.0 {
+                        ", an overdamped contact with no resonance"
+                    } else {
+                        ""
+                    }
+                ),
+            });
+        };
+        let eq = &curve.equilibrium;
+        Ok(OscillatorSpec {
+            alpha: curve.characteristic.stiffness_fit.alpha.value,
+            damping_index: law.n,
+            zeta1,
+            zeta2,
+            beta_n: match rule {
+                BetaNRule::Computed => eq.beta_n,
+                BetaNRule::Unity => 1.0,
+            },
+            zeta_suspension: eq.zeta_suspension,
+            force: eq.force_amplitude,
+        })
     }
 }
 
@@ -66,9 +111,9 @@ pub struct FrcReport {
     /// `dimensionless` (parameters given) or `chain` (computed from a scenario).
     pub source: &'static str,
     /// The equation of motion.
-    pub model: ModelName,
+    pub model: ModelKind,
     /// The integrator.
-    pub integrator: IntegratorName,
+    pub integrator: Integrator,
     /// The oscillator.
     pub oscillator: OscillatorSpec,
     /// The largest S1 of the up sweep.
@@ -96,16 +141,15 @@ fn peak(points: &[wheelrail_dynamics::SweepPoint]) -> Option<Peak> {
 /// [`SweepError::Dynamics`] for bad oscillator parameters.
 pub fn frequency_response(
     oscillator: &OscillatorSpec,
-    spec: &DynamicsSpec,
+    plan: &DynamicsPlan,
     source: &'static str,
 ) -> Result<FrcReport, SweepError> {
-    let settings = spec.sweep_settings()?;
-    let model = oscillator.model(spec.model)?;
-    let sweep = wheelrail_dynamics::sweep(&model, oscillator.force, &settings)?;
+    let model = oscillator.model(plan.model)?;
+    let sweep = wheelrail_dynamics::sweep(&model, oscillator.force, &plan.sweep)?;
     Ok(FrcReport {
         source,
-        model: spec.model,
-        integrator: spec.integrator,
+        model: plan.model,
+        integrator: plan.sweep.steady.integrator,
         oscillator: *oscillator,
         peak_up: peak(&sweep.up),
         peak_down: peak(&sweep.down),
@@ -119,89 +163,14 @@ pub fn frequency_response(
     })
 }
 
-/// The oscillator of a scenario: the characteristic curve, its fits and §5.1.
-///
-/// # Errors
-/// [`SweepError::NoDampingLaw`] when the scenario's damping curve has no law (the printed `paper`
-/// model), with the damping ratio it would give at δ; otherwise as [`characterize`].
-pub fn oscillator_of(
-    scenario: &Scenario,
-) -> Result<(CharacterizeReport, OscillatorSpec), SweepError> {
-    let report = characterize(scenario)?;
-    let (Some(zeta1), Some(zeta2)) = (report.zeta1, report.zeta2) else {
-        let zeta_at_delta = damping_ratio_at_static_deflection(&report);
-        return Err(SweepError::NoDampingLaw {
-            reason: format!(
-                "the {} damping curve cannot be summarised by C_t = c z^n + b ({}); at the static \
-                 deflection it gives a damping ratio of {:.3e}{}; use --damping solid-only or \
-                 --damping given (scenario key characteristic.damping)",
-                report.damping_model,
-                report.damping_fit_error.as_deref().unwrap_or("no law"),
-                zeta_at_delta,
-                if zeta_at_delta > 1.0 {
-                    ", an overdamped contact with no resonance"
-                } else {
-                    ""
-                }
-            ),
-        });
-    };
-    let beta_n = match scenario.dynamics.beta_n_rule {
-        BetaNRule::Computed => report.beta_n,
-        BetaNRule::Unity => 1.0,
-    };
-    let osc = OscillatorSpec {
-        alpha: report.stiffness_fit.alpha,
-        damping_index: report.damping_fit.as_ref().map_or(0.0, |d| d.n),
-        zeta1,
-        zeta2,
-        beta_n,
-        zeta_suspension: report.zeta_suspension,
-        force: report.force_amplitude,
-    };
-    Ok((report, osc))
-}
-
-/// C_t/(2 m ω_s) interpolated on the characteristic curve at the static deflection δ (linear in
-/// ln z between the neighbouring points, clamped at the ends): the damping ratio of the raw curve,
-/// available even when no law fits it.
-pub fn damping_ratio_at_static_deflection(report: &CharacterizeReport) -> f64 {
-    let c = &report.curve;
-    let delta = report.static_deflection_m;
-    let ct = match c.iter().position(|p| p.deflection_m >= delta) {
-        Some(0) | None if c.is_empty() => return f64::NAN,
-        Some(0) => c[0].damping_n_s_per_m,
-        None => c[c.len() - 1].damping_n_s_per_m,
-        Some(i) => {
-            let (a, b) = (&c[i - 1], &c[i]);
-            let w = (delta / a.deflection_m).ln() / (b.deflection_m / a.deflection_m).ln();
-            a.damping_n_s_per_m + w * (b.damping_n_s_per_m - a.damping_n_s_per_m)
-        }
-    };
-    // m from ω_s and k(δ): m = k(δ)/ω_s²
-    let m = report.total_stiffness_n_per_m / report.natural_frequency_rad_s.powi(2);
-    ct / (2.0 * m * report.natural_frequency_rad_s)
-}
-
-/// The chain: scenario → characteristic → §5.1 → sweeps.
-///
-/// # Errors
-/// As [`oscillator_of`] and [`frequency_response`].
-pub fn frequency_response_of(
-    scenario: &Scenario,
-) -> Result<(CharacterizeReport, FrcReport), SweepError> {
-    let (report, osc) = oscillator_of(scenario)?;
-    let frc = frequency_response(&osc, &scenario.dynamics, "chain")?;
-    Ok((report, frc))
-}
-
 /// One point of a backbone as reported.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BackboneReportPoint {
     /// Initial displacement Z0 (dimensionless).
     pub z0: f64,
-    /// Eq. 36.
-    pub omega0_mms: f64,
+    /// Eq. 36; `None` where it is not positive (far outside the range of the expansion, which
+    /// is exact only through Z0³).
+    pub omega0_mms: Option<f64>,
     /// The numerical natural frequency (`None` when the free vibration is not periodic).
     pub omega0_numerical: Option<f64>,
     /// What the free vibration did: `periodic`, `contact-loss`, `escaped` or `no-return`.
@@ -220,7 +189,7 @@ pub struct BackboneReport {
 }
 
 /// Computes the backbone for `alpha`, `beta_n` with the backbone settings of `spec`: Z0 from 0 to
-/// `spec.z0_max` in `spec.backbone_points` points.
+/// `plan.z0_max` in `plan.backbone_points` points.
 ///
 /// # Errors
 /// [`SweepError::InvalidScenario`] for bad `dynamics.z0_max`/`dynamics.backbone_points`;
@@ -228,13 +197,12 @@ pub struct BackboneReport {
 pub fn backbone(
     alpha: f64,
     beta_n: f64,
-    spec: &DynamicsSpec,
+    plan: &DynamicsPlan,
 ) -> Result<BackboneReport, SweepError> {
-    check_backbone(spec)?;
     Ok(BackboneReport {
         alpha,
         beta_n,
-        points: backbone_points(alpha, beta_n, spec.z0_max, spec.backbone_points)?,
+        points: backbone_points(alpha, beta_n, plan.z0_max, plan.backbone_points)?,
     })
 }
 
@@ -246,35 +214,22 @@ pub fn backbone(
 pub fn backbone_symmetric(
     alpha: f64,
     beta_n: f64,
-    spec: &DynamicsSpec,
+    plan: &DynamicsPlan,
 ) -> Result<BackboneReport, SweepError> {
-    check_backbone(spec)?;
-    let mut points = backbone_points(alpha, beta_n, -spec.z0_max, spec.backbone_points)?;
+    let mut points = backbone_points(alpha, beta_n, -plan.z0_max, plan.backbone_points)?;
     points.reverse();
     points.pop(); // Z0 = 0 comes again from the right half
     points.extend(backbone_points(
         alpha,
         beta_n,
-        spec.z0_max,
-        spec.backbone_points,
+        plan.z0_max,
+        plan.backbone_points,
     )?);
     Ok(BackboneReport {
         alpha,
         beta_n,
         points,
     })
-}
-
-fn check_backbone(spec: &DynamicsSpec) -> Result<(), SweepError> {
-    crate::scenario::positive("dynamics.z0_max", spec.z0_max)?;
-    if spec.backbone_points < 2 {
-        return Err(crate::scenario::invalid(
-            "dynamics.backbone_points",
-            f64::from(spec.backbone_points),
-            "at least 2 points are needed",
-        ));
-    }
-    Ok(())
 }
 
 /// Z0 from 0 to `z0_end` (either sign) in `points` points.
@@ -289,7 +244,7 @@ fn backbone_points(
         .iter()
         .map(|p| BackboneReportPoint {
             z0: p.z0,
-            omega0_mms: p.omega0_mms,
+            omega0_mms: (p.omega0_mms > 0.0).then_some(p.omega0_mms),
             omega0_numerical: p.omega0_numerical,
             outcome: match p.free_vibration.outcome {
                 FreeVibrationOutcome::Periodic { .. } => "periodic",
@@ -338,7 +293,7 @@ pub struct HbReport {
     /// `dimensionless` or `chain`.
     pub source: &'static str,
     /// The equation of motion.
-    pub model: ModelName,
+    pub model: ModelKind,
     /// Harmonics H.
     pub harmonics: u32,
     /// The oscillator.
@@ -357,18 +312,18 @@ pub struct HbReport {
     pub diagnostics: wheelrail_dynamics::HbDiagnostics,
 }
 
-/// The harmonic-balance branch of `oscillator` over the window of `spec` with `spec.harmonics`.
+/// The harmonic-balance branch of `oscillator` over the window of `plan` with its harmonics.
 ///
 /// # Errors
 /// [`SweepError::InvalidScenario`] for bad settings (keys `dynamics.*`); [`SweepError::Dynamics`]
 /// for bad parameters or a failed continuation (with the last good point).
 pub fn harmonic_balance(
     oscillator: &OscillatorSpec,
-    spec: &DynamicsSpec,
+    plan: &DynamicsPlan,
     source: &'static str,
 ) -> Result<HbReport, SweepError> {
-    let settings = spec.hb_settings()?;
-    let model = oscillator.model(spec.model)?;
+    let settings = plan.hb;
+    let model = oscillator.model(plan.model)?;
     let b = wheelrail_dynamics::hb_branch(&model, oscillator.force, &settings)?;
     let mut branch = Vec::with_capacity(b.points.len());
     for (k, seg) in b.segments.iter().enumerate() {
@@ -386,7 +341,7 @@ pub fn harmonic_balance(
     }
     Ok(HbReport {
         source,
-        model: spec.model,
+        model: plan.model,
         harmonics: settings.harmonics,
         oscillator: *oscillator,
         branch,
@@ -421,7 +376,7 @@ pub struct CuspReport {
     /// `dimensionless` or `chain`.
     pub source: &'static str,
     /// The equation of motion.
-    pub model: ModelName,
+    pub model: ModelKind,
     /// Harmonics H.
     pub harmonics: u32,
     /// The oscillator (its `force` is not used: the cusp varies F).
@@ -441,7 +396,7 @@ pub struct CuspReport {
     pub fold_curves: Vec<Vec<FoldCurvePointReport>>,
 }
 
-/// The cusp of `oscillator` (its α, n, ζ1, ζ2, β_n) with fold curves up to `spec.cusp_force_max`.
+/// The cusp of `oscillator` (its α, n, ζ1, ζ2, β_n) with fold curves up to `plan.cusp_force_max`.
 /// `force_per_excitation` is the dimensionless F of F_n = 1, when known.
 ///
 /// # Errors
@@ -449,20 +404,19 @@ pub struct CuspReport {
 /// at `force_max` or the continuation fails.
 pub fn cusp(
     oscillator: &OscillatorSpec,
-    spec: &DynamicsSpec,
+    plan: &DynamicsPlan,
     force_per_excitation: Option<f64>,
     source: &'static str,
 ) -> Result<CuspReport, SweepError> {
     let settings = wheelrail_dynamics::CuspSettings {
-        branch: spec.hb_settings()?,
+        branch: plan.hb,
         ..Default::default()
     };
-    crate::scenario::positive("dynamics.cusp_force_max", spec.cusp_force_max)?;
-    let model = oscillator.model(spec.model)?;
-    let c = wheelrail_dynamics::hb_cusp(&model, spec.cusp_force_max, &settings)?;
+    let model = oscillator.model(plan.model)?;
+    let c = wheelrail_dynamics::hb_cusp(&model, plan.cusp_force_max, &settings)?;
     Ok(CuspReport {
         source,
-        model: spec.model,
+        model: plan.model,
         harmonics: settings.branch.harmonics,
         oscillator: *oscillator,
         cusp_force: c.cusp_force,

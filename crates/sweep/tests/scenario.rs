@@ -1,6 +1,7 @@
 //! Scenario files: every key optional with its MODEL.md §1 default, unknown keys rejected, and
 //! errors that name the file, the key and the reason.
-use wheelrail_sweep::{DampingName, MediumSpec, Scenario, scenario::ScenarioFileError};
+use wheelrail_lubrication::DampingModel;
+use wheelrail_sweep::{MediumSpec, Scenario, scenario::ScenarioFileError};
 
 #[test]
 fn empty_file_is_the_default_scenario() {
@@ -20,10 +21,13 @@ fn round_trip_through_toml() {
         density_kg_m3: 1110.0,
         pressure_viscosity_per_pa: 1.5e-8,
     });
-    s.characteristic.damping = DampingName::Given;
-    s.characteristic.c = Some(1e4);
-    s.characteristic.n = Some(-0.3);
-    s.characteristic.b = Some(-1e5);
+    s.characteristic.damping = DampingModel::Given {
+        c: 1e4,
+        n: -0.3,
+        b: -1e5,
+    };
+    s.dynamics.method = wheelrail_sweep::Method::Hb;
+    s.dynamics.model = wheelrail_dynamics::ModelKind::Full;
     let text = s.to_toml_string();
     let back = Scenario::from_toml_str(&text, "roundtrip.toml").unwrap();
     assert_eq!(back, s, "{text}");
@@ -44,7 +48,7 @@ z0 = { rule = "given", z0_m = 1.2e-6 }
     let s = Scenario::from_toml_str(text, "case.toml").unwrap();
     assert!((s.surface.sigma_um - 0.5).abs() < 1e-15);
     assert_eq!(s.operation.medium.label(), "leaf-juice");
-    assert_eq!(s.characteristic.damping, DampingName::SolidOnly);
+    assert_eq!(s.characteristic.damping, DampingModel::SolidOnly);
 }
 
 fn parse_error(text: &str) -> String {
@@ -82,9 +86,22 @@ fn errors_name_the_file_the_key_and_the_reason() {
         m.contains("surface.sigma_um") && m.contains("imaginary"),
         "{m}"
     );
-    let m = parse_error("[characteristic]\ndamping = \"given\"\nc = 1.0\n");
+    let m = parse_error("[characteristic]\ndamping = { model = \"given\", c = 1.0 }\n");
+    assert!(m.contains("needs `n`") && m.contains("line 2"), "{m}");
+    let m = parse_error("[characteristic]\ndamping = { model = \"paper\", c = 1.0 }\n");
+    assert!(m.contains("only used by the given damping law"), "{m}");
+    let m = parse_error("[operation]\nmedium = { name = \"x\", inlet_viscosity = 1.0 }\n");
+    assert!(m.contains("inlet_viscosity") && m.contains("line 2"), "{m}");
+    let m = parse_error("[grid]\nsigma_um = []\n");
+    assert!(m.contains("grid.sigma_um is an empty list"), "{m}");
+    let m = parse_error("[dynamics]\npoints = 4294967296\n");
     assert!(
-        m.contains("characteristic.n") && m.contains("missing"),
+        m.contains("dynamics.points = 4294967296") && m.contains("at most 10001"),
+        "{m}"
+    );
+    let m = parse_error("[dynamics]\nomega_max = 1e308\n");
+    assert!(
+        m.contains("dynamics.omega_max") && m.contains("at most 20"),
         "{m}"
     );
     let m = parse_error("[characteristic]\nwindow_low_factor = 2\nwindow_high_factor = 1\n");

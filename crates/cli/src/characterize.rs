@@ -1,0 +1,106 @@
+//! `wheelrail characterize`.
+
+use clap::Args;
+use wheelrail_sweep::{Problem, characterize};
+
+use crate::flags::{CharacterizeCmd, Cmd, ScenarioFlags};
+use crate::output::{Failure, emit, print_json};
+use crate::say;
+
+/// The interface characteristics: force–deflection and damping curves, their power laws, and the
+/// dimensionless parameters of the equation of motion.
+#[derive(Args, Debug)]
+pub struct CharacterizeArgs {
+    #[command(flatten)]
+    flags: ScenarioFlags<CharacterizeCmd>,
+    /// Print exactly one JSON object on stdout instead of the report.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(a: &CharacterizeArgs) -> Result<(), Failure> {
+    let fail = |e: wheelrail_sweep::SweepError| Failure::from_sweep(Cmd::Characterize, &e);
+    let problem = Problem::new(&a.flags.scenario()?).map_err(fail)?;
+    let r = characterize(&problem).map_err(fail)?;
+    if a.json {
+        return print_json(&r);
+    }
+    let c = &r.curve;
+    let s = &c.scenario;
+    let mut out = String::new();
+    say!(
+        out,
+        "Interface characteristics (MODEL.md §4): sigma = {} um, u = {} km/h, {}, damping model {}",
+        s.sigma_um,
+        s.speed_kmh,
+        s.medium,
+        r.damping.model_name()
+    );
+    let curve = &c.characteristic.curve;
+    if let (Some(a), Some(b)) = (curve.first(), curve.last()) {
+        say!(
+            out,
+            "  curve: {} loads {:.2}..{:.2} kN, deflection z_a {:.4}..{:.4} um, z0 = {:.4} um",
+            curve.len(),
+            a.force_n / 1e3,
+            b.force_n / 1e3,
+            a.deflection_m * 1e6,
+            b.deflection_m * 1e6,
+            c.characteristic.z0_m * 1e6
+        );
+    }
+    let k = &c.characteristic.stiffness_fit;
+    say!(
+        out,
+        "  stiffness  F_k = k z_a^alpha:  k = {:.4e} N/m^alpha, alpha = {:.4} (+- {:.4}), R2(ln F) = {:.5}, max rel. error {:.1} %",
+        k.k.value,
+        k.alpha.value,
+        k.alpha.std_error,
+        k.quality.r_squared,
+        100.0 * k.quality.max_relative_error
+    );
+    match &r.damping.curve.law {
+        Ok(d) => match &d.fit {
+            Some(fit) => say!(
+                out,
+                "  damping    C_t = c z_a^n + b:  c = {:.4e}, n = {:.4}, b = {:.4e} N s/m, R2(rel.) = {:.5}, max rel. error {:.2} %",
+                d.c,
+                d.n,
+                d.b,
+                fit.quality.r_squared,
+                100.0 * fit.quality.max_relative_error
+            ),
+            None => say!(
+                out,
+                "  damping    C_t = c z_a^n + b:  c = {:.4e}, n = {:.4}, b = {:.4e} N s/m (given)",
+                d.c,
+                d.n,
+                d.b
+            ),
+        },
+        Err(e) => say!(
+            out,
+            "  damping    not fitted: {e} (try --damping solid-only or --damping given)"
+        ),
+    }
+    let eq = &c.equilibrium;
+    say!(
+        out,
+        "  static equilibrium: delta = {:.4} um, k(delta) = {:.4e} N/m, omega_s = {:.4e} rad/s, beta_n = {:.8}",
+        eq.static_deflection_m * 1e6,
+        eq.total_stiffness_n_per_m,
+        eq.natural_frequency_rad_s,
+        eq.beta_n
+    );
+    let z = |v: Option<f64>| v.map_or("n/a".to_owned(), |x| format!("{x:.5}"));
+    say!(
+        out,
+        "  dimensionless: zeta1 = {}, zeta2 = {}, F = {:.5} (F_n = {}); damping ratio of the curve at delta {:.4e}",
+        z(r.damping.zeta1),
+        z(r.damping.zeta2),
+        eq.force_amplitude,
+        eq.excitation_ratio,
+        r.damping.damping_ratio_at_static_deflection
+    );
+    emit(&out)
+}

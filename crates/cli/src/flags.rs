@@ -1,0 +1,350 @@
+//! The scenario flags: one table, one row per flag, naming the scenario key it sets, the flag, its
+//! unit and its help. The help text's defaults and limits are read from the library when the help
+//! is built, and a flag's value is applied by setting its key in the scenario's TOML form, so a
+//! new scenario key needs one row here and nothing else.
+
+use std::marker::PhantomData;
+
+use clap::{Arg, ArgAction, ArgMatches, Command};
+use wheelrail_lubrication::{DampingModel, MediumPreset};
+use wheelrail_sweep::{Scenario, limits};
+
+use crate::output::Failure;
+
+/// The subcommands that take scenario flags.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cmd {
+    /// `wheelrail loadshare`.
+    Loadshare,
+    /// `wheelrail characterize`.
+    Characterize,
+    /// `wheelrail backbone`.
+    Backbone,
+    /// `wheelrail frc`.
+    Frc,
+    /// `wheelrail cusp`.
+    Cusp,
+}
+
+/// The value a flag takes.
+#[derive(Clone, Copy, Debug)]
+pub enum Kind {
+    /// A real number (NaN and ±∞ are read, and refused by the scenario check with the reason).
+    Real,
+    /// A non-negative integer, with its upper limit.
+    Count(u64),
+    /// One name of a list.
+    Name(fn() -> Vec<&'static str>),
+    /// A switch, on when given.
+    Switch,
+}
+
+/// One scenario flag.
+#[derive(Clone, Copy, Debug)]
+pub struct Flag {
+    /// The scenario key it sets, as a TOML path (`surface.sigma_um`).
+    pub key: &'static str,
+    /// The flag, without the dashes.
+    pub flag: &'static str,
+    /// The unit of the value (`–` for dimensionless).
+    pub unit: &'static str,
+    /// What it is.
+    pub help: &'static str,
+    /// Its value.
+    pub kind: Kind,
+    /// The subcommands that take it.
+    pub used_by: &'static [Cmd],
+    /// It has an effect only when this other key has this value (otherwise it is refused).
+    pub only_with: Option<(&'static str, &'static str)>,
+    /// It describes the contact: refused in the dimensionless mode of `frc` and `cusp`.
+    pub chain: bool,
+}
+
+use Cmd::{Backbone, Characterize, Cusp, Frc, Loadshare};
+const CONTACT: &[Cmd] = &[Loadshare, Characterize, Frc, Cusp];
+const SYSTEM: &[Cmd] = &[Characterize, Frc, Cusp];
+const RESPONSE: &[Cmd] = &[Frc, Cusp];
+
+fn media() -> Vec<&'static str> {
+    MediumPreset::ALL.iter().map(|m| m.name()).collect()
+}
+fn damping_models() -> Vec<&'static str> {
+    DampingModel::NAMES.to_vec()
+}
+fn models() -> Vec<&'static str> {
+    vec!["taylor", "full"]
+}
+fn integrators() -> Vec<&'static str> {
+    vec!["rk4", "adaptive"]
+}
+fn methods() -> Vec<&'static str> {
+    vec!["sweep", "hb"]
+}
+
+const fn row(
+    key: &'static str,
+    flag: &'static str,
+    unit: &'static str,
+    help: &'static str,
+    kind: Kind,
+    used_by: &'static [Cmd],
+) -> Flag {
+    Flag {
+        key,
+        flag,
+        unit,
+        help,
+        kind,
+        used_by,
+        only_with: None,
+        chain: true,
+    }
+}
+
+/// Every scenario flag.
+#[rustfmt::skip]
+pub const FLAGS: &[Flag] = &[
+    row("surface.sigma_um", "sigma-um", "µm", "RMS roughness σ of the surface heights", Kind::Real, CONTACT),
+    row("surface.asperity_density_per_m2", "asperity-density-per-m2", "1/m²", "asperity (summit) density η (not published: chosen)", Kind::Real, CONTACT),
+    row("surface.asperity_radius_um", "asperity-radius-um", "µm", "asperity summit radius β (not published: chosen)", Kind::Real, CONTACT),
+    row("operation.speed_kmh", "speed-kmh", "km/h", "running speed u, the mean surface velocity in pure rolling", Kind::Real, CONTACT),
+    row("operation.medium", "medium", "–", "liquid at the interface (MODEL.md §1 properties)", Kind::Name(media), CONTACT),
+    row("operation.load_kn", "load-kn", "kN", "total normal load of the single solve [default: the static load W_s = m g + P0 g]", Kind::Real, &[Loadshare]),
+    row("geometry.wheel_radius_m", "wheel-radius-m", "m", "wheel radius R (reduced radius; the rail is a plane)", Kind::Real, CONTACT),
+    row("geometry.contact_length_m", "contact-length-m", "m", "length L of the equivalent line contact (not published: chosen)", Kind::Real, CONTACT),
+    row("geometry.nominal_area_m2", "nominal-area-m2", "m²", "nominal area A_n of the asperity field", Kind::Real, CONTACT),
+    row("materials.wheel_youngs_modulus_pa", "wheel-youngs-modulus-pa", "Pa", "Young's modulus of the wheel E1", Kind::Real, CONTACT),
+    row("materials.wheel_poisson_ratio", "wheel-poisson-ratio", "–", "Poisson ratio of the wheel ν1, in [0, 0.5)", Kind::Real, CONTACT),
+    row("materials.rail_youngs_modulus_pa", "rail-youngs-modulus-pa", "Pa", "Young's modulus of the rail E2", Kind::Real, CONTACT),
+    row("materials.rail_poisson_ratio", "rail-poisson-ratio", "–", "Poisson ratio of the rail ν2, in [0, 0.5)", Kind::Real, CONTACT),
+    row("vehicle.wheel_mass_kg", "wheel-mass-kg", "kg", "wheel(set) mass m", Kind::Real, CONTACT),
+    row("vehicle.axle_load_t", "axle-load-t", "t", "axle load P0, as a mass", Kind::Real, CONTACT),
+    row("vehicle.suspension_stiffness_n_per_m", "suspension-stiffness-n-per-m", "N/m", "suspension stiffness k1 (not published: chosen)", Kind::Real, SYSTEM),
+    row("vehicle.suspension_damping_n_s_per_m", "suspension-damping-n-s-per-m", "N·s/m", "suspension damping c1 (not published: chosen)", Kind::Real, SYSTEM),
+    row("vehicle.contact_loss_factor", "contact-loss-factor", "–", "loss factor η_c of the solid contact, Eq. 15 (not published: chosen)", Kind::Real, SYSTEM),
+    row("characteristic.damping.model", "damping", "–", "damping model along the curve (given: C_t = c z^n + b with --c, --n, --b)", Kind::Name(damping_models), SYSTEM),
+    Flag { only_with: Some(("characteristic.damping.model", "given")), ..row("characteristic.damping.c", "c", "N·s/m^(n+1)", "c of the given damping law C_t = c z_a^n + b (z_a in m)", Kind::Real, SYSTEM) },
+    Flag { only_with: Some(("characteristic.damping.model", "given")), ..row("characteristic.damping.n", "n", "–", "n of the given damping law", Kind::Real, SYSTEM) },
+    Flag { only_with: Some(("characteristic.damping.model", "given")), ..row("characteristic.damping.b", "b", "N·s/m", "b of the given damping law", Kind::Real, SYSTEM) },
+    row("characteristic.window_low_factor", "window-low-factor", "× W_s", "lower end of the characteristic's load window", Kind::Real, SYSTEM),
+    row("characteristic.window_high_factor", "window-high-factor", "× W_s", "upper end of the load window", Kind::Real, SYSTEM),
+    row("characteristic.curve_points", "curve-points", "–", "number of loads on the characteristic curve (geometric sequence)", Kind::Count(limits::CURVE_POINTS), SYSTEM),
+    row("characteristic.damping_n_min", "damping-n-min", "–", "lower bound of the damping index n searched by the fit of C_t = c z^n + b", Kind::Real, SYSTEM),
+    row("characteristic.damping_n_max", "damping-n-max", "–", "upper bound of the damping index n searched by the fit", Kind::Real, SYSTEM),
+    row("excitation.excitation_ratio", "excitation-ratio", "–", "excitation ratio F_n = F_e/(m g)", Kind::Real, SYSTEM),
+    Flag { chain: false, ..row("dynamics.method", "method", "–", "frequency response by time-integration sweeps or by harmonic balance", Kind::Name(methods), &[Frc]) },
+    Flag { chain: false, ..row("dynamics.model", "model", "–", "equation of motion: taylor (the paper's Eq. 22) or full (un-truncated power law with contact loss)", Kind::Name(models), RESPONSE) },
+    Flag { chain: false, ..row("dynamics.omega_min", "omega-min", "–", "lowest dimensionless forcing frequency Ω = ω/ω_s", Kind::Real, RESPONSE) },
+    Flag { chain: false, ..row("dynamics.omega_max", "omega-max", "–", "highest Ω", Kind::Real, RESPONSE) },
+    Flag { chain: false, only_with: Some(("dynamics.method", "sweep")), ..row("dynamics.points", "points", "–", "number of sweep points (Ω equally spaced, both ends included)", Kind::Count(limits::SWEEP_POINTS), &[Frc]) },
+    Flag { chain: false, only_with: Some(("dynamics.method", "sweep")), ..row("dynamics.integrator", "integrator", "–", "time integrator: rk4 (fixed step, the paper's) or adaptive (DOP853)", Kind::Name(integrators), &[Frc]) },
+    Flag { chain: false, only_with: Some(("dynamics.method", "sweep")), ..row("dynamics.refine_jumps", "refine-jumps", "–", "refine the jump frequencies by bisection in Ω", Kind::Switch, &[Frc]) },
+    Flag { chain: false, only_with: Some(("dynamics.method", "hb")), ..row("dynamics.harmonics", "harmonics", "–", "harmonics H of harmonic balance (plus the mean term)", Kind::Count(limits::HARMONICS), &[Frc]) },
+    Flag { chain: false, ..row("dynamics.harmonics", "harmonics", "–", "harmonics H of harmonic balance (plus the mean term)", Kind::Count(limits::HARMONICS), &[Cusp]) },
+    Flag { chain: false, ..row("dynamics.cusp_force_max", "force-max", "–", "upper end of the fold curves, in the dimensionless F (F = 0.007 is about F_n = 1 for the paper's cases); keep it below the forcing where contact loss cuts the branch", Kind::Real, &[Cusp]) },
+    Flag { chain: false, ..row("dynamics.z0_max", "z0-max", "–", "largest initial displacement Z0 = z0/δ of the backbone", Kind::Real, &[Backbone]) },
+    Flag { chain: false, ..row("dynamics.backbone_points", "points", "–", "number of backbone points, Z0 from 0 to --z0-max inclusive", Kind::Count(limits::BACKBONE_POINTS), &[Backbone]) },
+];
+
+/// The rows of `cmd`.
+pub fn rows(cmd: Cmd) -> impl Iterator<Item = &'static Flag> {
+    FLAGS.iter().filter(move |f| f.used_by.contains(&cmd))
+}
+
+/// The row of `cmd` that sets `key`.
+pub fn row_of(cmd: Cmd, key: &str) -> Option<&'static Flag> {
+    rows(cmd).find(|f| f.key == key)
+}
+
+/// The value at a dotted path of a TOML table.
+fn lookup<'a>(v: &'a toml::Value, key: &str) -> Option<&'a toml::Value> {
+    key.split('.').try_fold(v, |v, k| v.get(k))
+}
+
+/// Sets a dotted path of a TOML table, creating the tables on the way.
+fn set(v: &mut toml::Value, key: &str, value: toml::Value) {
+    let mut parts: Vec<&str> = key.split('.').collect();
+    let last = parts.pop().unwrap_or(key);
+    let mut table = v;
+    for p in parts {
+        let Some(t) = table.as_table_mut() else {
+            return;
+        };
+        table = t
+            .entry(p)
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    }
+    if let Some(t) = table.as_table_mut() {
+        t.insert(last.to_owned(), value);
+    }
+}
+
+fn default_text(key: &str) -> Option<String> {
+    let d = toml::Value::try_from(Scenario::default()).ok()?;
+    match lookup(&d, key)? {
+        toml::Value::Float(x) => Some(x.to_string()),
+        toml::Value::Integer(i) => Some(i.to_string()),
+        toml::Value::String(s) => Some(s.clone()),
+        toml::Value::Boolean(b) => Some(b.to_string()),
+        _ => None,
+    }
+}
+
+/// The clap argument of a row.
+fn arg(f: &Flag) -> Arg {
+    let mut help = format!("{} ({})", f.help, f.unit);
+    let mut a = Arg::new(f.flag).long(f.flag);
+    a = match f.kind {
+        Kind::Real => a
+            .value_name("X")
+            .value_parser(clap::value_parser!(f64))
+            .allow_negative_numbers(true),
+        Kind::Count(max) => {
+            help.push_str(&format!(" [max: {max}]"));
+            a.value_name("N").value_parser(clap::value_parser!(u64))
+        }
+        Kind::Name(names) => {
+            let names = names();
+            help.push_str(&format!(" [possible: {}]", names.join(", ")));
+            a.value_name("NAME")
+                .value_parser(clap::builder::PossibleValuesParser::new(names))
+                .hide_possible_values(true)
+        }
+        Kind::Switch => a.action(ArgAction::SetTrue),
+    };
+    if !matches!(f.kind, Kind::Switch) && !f.help.contains("[default:") {
+        if let Some(d) = default_text(f.key) {
+            help.push_str(&format!(" [default: {d}]"));
+        }
+    }
+    a.help(help)
+}
+
+/// The scenario flags of one subcommand (`C` names it), as given on the command line.
+#[derive(Clone, Debug, Default)]
+pub struct ScenarioFlags<C> {
+    given: Vec<(&'static Flag, toml::Value)>,
+    _cmd: PhantomData<C>,
+}
+
+/// Names the subcommand of a [`ScenarioFlags`].
+pub trait Subcommand {
+    /// The subcommand.
+    const CMD: Cmd;
+}
+
+macro_rules! subcommand_marker {
+    ($($name:ident => $cmd:expr),+) => {$(
+        /// Marks the flags of one subcommand.
+        #[derive(Clone, Copy, Debug, Default)]
+        pub struct $name;
+        impl Subcommand for $name {
+            const CMD: Cmd = $cmd;
+        }
+    )+};
+}
+subcommand_marker!(LoadshareCmd => Loadshare, CharacterizeCmd => Characterize,
+    BackboneCmd => Backbone, FrcCmd => Frc, CuspCmd => Cusp);
+
+impl<C: Subcommand> clap::FromArgMatches for ScenarioFlags<C> {
+    fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
+        let mut given = Vec::new();
+        for f in rows(C::CMD) {
+            let value = match f.kind {
+                Kind::Real => m.get_one::<f64>(f.flag).map(|x| toml::Value::Float(*x)),
+                Kind::Count(_) => m
+                    .get_one::<u64>(f.flag)
+                    .map(|n| toml::Value::Integer(i64::try_from(*n).unwrap_or(i64::MAX))),
+                Kind::Name(_) => m
+                    .get_one::<String>(f.flag)
+                    .map(|s| toml::Value::String(s.clone())),
+                Kind::Switch => m.get_flag(f.flag).then_some(toml::Value::Boolean(true)),
+            };
+            if let Some(v) = value {
+                given.push((f, v));
+            }
+        }
+        Ok(ScenarioFlags {
+            given,
+            _cmd: PhantomData,
+        })
+    }
+
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
+        *self = Self::from_arg_matches(m)?;
+        Ok(())
+    }
+}
+
+impl<C: Subcommand> clap::Args for ScenarioFlags<C> {
+    fn augment_args(cmd: Command) -> Command {
+        rows(C::CMD).fold(cmd, |cmd, f| cmd.arg(arg(f)))
+    }
+
+    fn augment_args_for_update(cmd: Command) -> Command {
+        Self::augment_args(cmd)
+    }
+}
+
+impl<C: Subcommand> ScenarioFlags<C> {
+    /// The first flag given that describes the contact (refused in a dimensionless mode).
+    pub fn first_chain_flag(&self) -> Option<&'static str> {
+        self.given
+            .iter()
+            .find(|(f, _)| f.chain)
+            .map(|(f, _)| f.flag)
+    }
+
+    /// The default scenario with these flags set.
+    ///
+    /// # Errors
+    /// A usage failure naming the flag when a value does not fit its key, or when a flag has no
+    /// effect with the others given.
+    pub fn scenario(&self) -> Result<Scenario, Failure> {
+        let mut v = toml::Value::try_from(Scenario::default())
+            .map_err(|e| Failure::Compute(format!("cannot represent the default scenario: {e}")))?;
+        for (f, value) in &self.given {
+            set(&mut v, f.key, value.clone());
+        }
+        for (f, value) in &self.given {
+            if let Some((key, want)) = f.only_with {
+                let actual = lookup(&v, key).and_then(|x| x.as_str()).unwrap_or("");
+                if actual != want {
+                    let other =
+                        row_of(C::CMD, key).map_or(key.to_owned(), |o| format!("--{}", o.flag));
+                    return Err(Failure::Input(format!(
+                        "--{} {}: has no effect unless {other} {want} (it is {other} {actual})",
+                        f.flag,
+                        show(value),
+                    )));
+                }
+            }
+        }
+        serde_path_to_error::deserialize(v).map_err(|e| {
+            let path = e.path().to_string();
+            let flag = self
+                .given
+                .iter()
+                .find(|(f, _)| f.key == path || f.key.starts_with(&format!("{path}.")))
+                .map_or_else(
+                    || path.clone(),
+                    |(f, v)| format!("--{} {}", f.flag, show(v)),
+                );
+            Failure::Input(format!("{flag}: {}", e.inner().message()))
+        })
+    }
+}
+
+fn show(v: &toml::Value) -> String {
+    match v {
+        toml::Value::String(s) => s.clone(),
+        toml::Value::Boolean(_) => String::new(),
+        other => other.to_string(),
+    }
+}
+
+/// The flag of `cmd` that sets scenario key `key`, as `--flag`, or the key itself when no flag of
+/// that subcommand sets it.
+pub fn flag_of(cmd: Cmd, key: &str) -> String {
+    row_of(cmd, key).map_or_else(|| key.to_owned(), |f| format!("--{}", f.flag))
+}

@@ -1,0 +1,67 @@
+//! `wheelrail`: contact stiffness and damping of a rough, lubricated wheel–rail contact, the
+//! power laws that summarise them, and the nonlinear vibration that follows.
+//!
+//! Every subcommand prints a human-readable report, or with `--json` exactly one JSON object on
+//! stdout. Invalid input exits with status 2 and a one-line message on stderr naming the flag and
+//! the reason; a computation that fails exits with status 1 and a one-line message. The scenario
+//! flags are one table (`flags.rs`): each names its scenario key, unit and help.
+
+mod backbone;
+mod characterize;
+mod cusp;
+mod flags;
+mod frc;
+mod loadshare;
+mod output;
+mod run;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Nonlinear dynamics of the rough, lubricated wheel–rail interface.
+#[derive(Parser, Debug)]
+#[command(name = "wheelrail", version, about, long_about = None, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Load sharing between the liquid film and the asperities at one load (MODEL.md §3).
+    Loadshare(loadshare::LoadshareArgs),
+    /// Force–deflection and damping characteristics, their power-law fits and the dimensionless
+    /// parameters of the equation of motion (MODEL.md §4, §5.1).
+    Characterize(characterize::CharacterizeArgs),
+    /// Natural-frequency backbone: Eq. 36 beside the numerical free vibration (MODEL.md §5.3).
+    Backbone(backbone::BackboneArgs),
+    /// Frequency-response curves by up and down sweeps with jump detection (MODEL.md §5.4), or
+    /// by harmonic balance, from dimensionless parameters or through the whole chain.
+    Frc(frc::FrcArgs),
+    /// The cusp of bistability: the smallest excitation with two coexisting responses
+    /// (harmonic balance, two-parameter fold continuation).
+    Cusp(cusp::CuspArgs),
+    /// Runs a scenario file (or its grid) through the whole chain and writes results.json, CSV
+    /// tables and plots, with a manifest.
+    Run(run::RunArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return output::clap_error(e),
+    };
+    let result = match cli.command {
+        Command::Loadshare(a) => loadshare::run(&a),
+        Command::Characterize(a) => characterize::run(&a),
+        Command::Backbone(a) => backbone::run(&a),
+        Command::Frc(a) => frc::run(&a),
+        Command::Cusp(a) => cusp::run(&a),
+        Command::Run(a) => run::run(&a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => output::failure(&e),
+    }
+}

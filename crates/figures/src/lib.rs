@@ -1,0 +1,17 @@
+//! The figures of wheelrail's results, drawn with `wheelrail-plot`: force–deflection and damping
+//! with their fitted laws, natural-frequency backbones, and frequency-response curves with the
+//! harmonic-balance branch, its stability and folds. The panels are shared by `wheelrail run`
+//! ([`write_run_figures`]) and by the paper's reproduction.
+//!
+//! Every figure written into a results folder carries the scenario hash in its title line, so a
+//! plot can always be matched with the tables beside it.
+#![warn(missing_docs)]
+
+mod panels;
+mod run;
+
+pub use panels::{
+    CharacteristicCase, PublishedLaw, backbone_panel, damping_panel, force_deflection_panel,
+    frc_panel, sweep_series,
+};
+pub use run::{FigureError, write_figure, write_run_figures};

@@ -1,0 +1,283 @@
+//! Table 3: the damping law C_t = c z_a^n + b, ours (solid-only damping) beside the paper's, and
+//! what the printed damping model (Eqs. 14–17) gives.
+
+use serde::Serialize;
+use wheelrail_lubrication::CharacteristicSettings;
+use wheelrail_sweep::outputs::{OutputError, csv_text};
+
+use super::table2::series;
+use super::{CsvFile, Item, ItemId, TableContext};
+use crate::cases::{Inputs, Roughness, Speed, TRACK_B_DAMPING_N_RANGE, TableCase};
+use crate::error::PaperError;
+use crate::finding::{Finding, Verdict, decreasing, fmt_list, fmt_sci_list, increasing};
+
+/// The computed Table 3.
+pub struct Table3 {
+    cases: Vec<TableCase>,
+    /// The printed liquid damping (median along the reference curve, N·s/m).
+    liquid_median: Option<f64>,
+    /// The paper's own law at its own static deflection for the reference case (N·s/m).
+    paper_law_at_delta: Option<f64>,
+    /// The printed model's curve falls and then rises (an interior minimum) at the reference case.
+    paper_has_minimum: bool,
+    /// The nominal area A_n (m²).
+    nominal_area_m2: f64,
+}
+
+/// Table 3 from the shared characterisations; the track-A equilibrium gives the paper's law its
+/// own static deflection.
+///
+/// # Errors
+/// A failing track-A equilibrium.
+pub fn compute(inputs: &Inputs) -> Result<Box<dyn Item>, PaperError> {
+    let (liquid_median, paper_has_minimum) = printed_liquid_damping(&inputs.tables);
+    let paper_law_at_delta = match inputs.published.case(Speed::U200, Roughness::S04) {
+        Some(c) => {
+            let laws = wheelrail_lubrication::InterfaceLaws {
+                k: c.k,
+                alpha: c.alpha,
+                c: c.c,
+                n: c.n,
+                b: c.b,
+            };
+            let problem = wheelrail_sweep::Problem::new(&inputs.base)?;
+            let eq = wheelrail_lubrication::static_equilibrium(c.k, c.alpha, &problem.system, 1.0)
+                .map_err(wheelrail_sweep::SweepError::from)?;
+            Some(laws.c * eq.static_deflection_m.powf(laws.n) + laws.b)
+        }
+        None => None,
+    };
+    Ok(Box::new(Table3 {
+        cases: inputs.tables.clone(),
+        liquid_median,
+        paper_law_at_delta,
+        paper_has_minimum,
+        nominal_area_m2: inputs.base.geometry.nominal_area_m2,
+    }))
+}
+
+/// The printed model at the reference case (0.4 µm, 200 km/h): the median of its liquid term
+/// along the curve (N·s/m), and whether its total damping falls and then rises (an interior
+/// minimum).
+pub fn printed_liquid_damping(cases: &[TableCase]) -> (Option<f64>, bool) {
+    let reference = cases
+        .iter()
+        .find(|c| c.published.speed == Speed::U200 && c.published.roughness == Roughness::S04);
+    let Some(Ok(p)) = reference.map(|r| &r.paper_damping) else {
+        return (None, false);
+    };
+    let mut cl: Vec<f64> = p
+        .curve
+        .points
+        .iter()
+        .map(|q| q.liquid_damping_n_s_per_m)
+        .collect();
+    let ct: Vec<f64> = p.curve.points.iter().map(|q| q.damping_n_s_per_m).collect();
+    let i_min = (0..ct.len()).min_by(|&a, &b| ct[a].total_cmp(&ct[b]));
+    cl.sort_by(f64::total_cmp);
+    (
+        cl.get(cl.len() / 2).copied(),
+        i_min.is_some_and(|i| i > 0 && i + 1 < ct.len()),
+    )
+}
+
+#[derive(Serialize)]
+struct Row {
+    speed_kmh: f64,
+    sigma_um: f64,
+    c_ours: Option<f64>,
+    c_paper: f64,
+    n_ours: Option<f64>,
+    n_paper: f64,
+    b_ours_n_s_per_m: Option<f64>,
+    b_paper_n_s_per_m: f64,
+    r_squared_ours: Option<f64>,
+    paper_model: String,
+}
+
+fn paper_model_text(c: &TableCase) -> String {
+    match &c.paper_damping {
+        Ok(d) => match &d.curve.law {
+            Ok(l) => format!("c = {:.3e}, n = {:.3}, b = {:.3e}", l.c, l.n, l.b),
+            Err(_) => "not fitted (minimum on a bound of n)".to_owned(),
+        },
+        Err(e) => format!("not evaluated ({e})"),
+    }
+}
+
+impl Item for Table3 {
+    fn id(&self) -> ItemId {
+        ItemId::Table3
+    }
+
+    fn findings(&self) -> Vec<Finding> {
+        let mut out = Vec::new();
+        for (by_speed, what) in [(false, "rougher surfaces"), (true, "higher speeds")] {
+            let s = series(&self.cases, by_speed);
+            let laws: Vec<_> = s
+                .iter()
+                .filter_map(|c| c.solid_only.curve.law.as_ref().ok())
+                .collect();
+            let complete = laws.len() == s.len();
+            let c: Vec<f64> = laws.iter().map(|l| l.c).collect();
+            let n: Vec<f64> = laws.iter().map(|l| l.n).collect();
+            let b: Vec<f64> = laws.iter().map(|l| l.b).collect();
+            out.push(Finding::new(
+                "Table 3",
+                format!("c and n increase and b decreases for {what}"),
+                "wheelrail (solid-only damping)",
+                if complete {
+                    Verdict::of(increasing(&c) && increasing(&n) && decreasing(&b))
+                } else {
+                    Verdict::NotComparable
+                },
+                format!(
+                    "our n: {}; our b: {}{}",
+                    fmt_list(&n, 3),
+                    fmt_sci_list(&b, 3),
+                    if complete {
+                        ""
+                    } else {
+                        " (some cases have no law: the profile minimum lies on a bound of n)"
+                    }
+                ),
+            ));
+        }
+        let paper_ns: Vec<String> = self
+            .cases
+            .iter()
+            .map(|c| match &c.paper_damping {
+                Ok(d) => d
+                    .curve
+                    .law
+                    .as_ref()
+                    .map_or_else(|_| "–".to_owned(), |l| format!("{:.2}", l.n)),
+                Err(_) => "–".to_owned(),
+            })
+            .collect();
+        out.push(Finding::new(
+            "Table 3",
+            "Eqs. 14–17 give a falling damping law (n < 0, b < 0) of order 1e5–1e6 N·s/m",
+            "wheelrail (paper damping)",
+            Verdict::DiffersFromPaper,
+            format!(
+                "the printed liquid term (3/5)(A_n − A_a)³/A_a · μ0/(πh³) is {} with A_n = {} m², \
+                 {}{}; fitted n with n ∈ [{}, {}]: {}",
+                self.liquid_median
+                    .map_or("not computed".to_owned(), |v| format!("~{v:.0e} N·s/m")),
+                self.nominal_area_m2,
+                self.orders_text(),
+                if self.paper_has_minimum {
+                    ", and falls then rises along the curve"
+                } else {
+                    ""
+                },
+                TRACK_B_DAMPING_N_RANGE.0,
+                TRACK_B_DAMPING_N_RANGE.1,
+                paper_ns.join(", ")
+            ),
+        ));
+        out
+    }
+
+    fn tables(&self, ctx: &TableContext) -> Result<Vec<CsvFile>, OutputError> {
+        let name = "table3_damping.csv";
+        let rows = self.cases.iter().map(|c| {
+            let d = c.solid_only.curve.law.as_ref().ok();
+            let q = c
+                .solid_only
+                .curve
+                .law
+                .as_ref()
+                .ok()
+                .and_then(|l| l.fit.as_ref());
+            Row {
+                speed_kmh: c.published.speed.kmh(),
+                sigma_um: c.published.roughness.um(),
+                c_ours: d.map(|d| d.c),
+                c_paper: c.published.c,
+                n_ours: d.map(|d| d.n),
+                n_paper: c.published.n,
+                b_ours_n_s_per_m: d.map(|d| d.b),
+                b_paper_n_s_per_m: c.published.b,
+                r_squared_ours: q.map(|f| f.quality.r_squared),
+                paper_model: paper_model_text(c),
+            }
+        });
+        let text = csv_text(
+            name,
+            &ctx.program,
+            &ctx.scenario_hash,
+            "Table 3, C_t = c z_a^n + b with z_a in m and C_t in N s/m; ours with solid-only damping",
+            rows,
+        )?;
+        Ok(vec![(name.to_owned(), text)])
+    }
+
+    fn section(&self) -> String {
+        let mut m = String::from(
+            "## Table 3 — damping law C_t = c z_a^n + b (`fig06_damping.svg`, `table3_damping.csv`)\n\n| u (km/h) | σ (µm) | c ours | c paper | n ours | n paper | b ours (N·s/m) | b paper (N·s/m) | paper damping model |\n|---|---|---|---|---|---|---|---|---|\n",
+        );
+        for c in &self.cases {
+            let d = c.solid_only.curve.law.as_ref().ok();
+            let p = &c.published;
+            m.push_str(&format!(
+                "| {} | {} | {} | {:.4e} | {} | {:.4} | {} | {:.4e} | {} |\n",
+                p.speed.kmh(),
+                p.roughness.um(),
+                d.map_or("–".to_owned(), |d| format!("{:.3e}", d.c)),
+                p.c,
+                d.map_or("–".to_owned(), |d| format!("{:.4}", d.n)),
+                p.n,
+                d.map_or("–".to_owned(), |d| format!("{:.3e}", d.b)),
+                p.b,
+                paper_model_text(c)
+            ));
+        }
+        let spec = CharacteristicSettings::default().damping_fit;
+        let smooth_n = self
+            .cases
+            .iter()
+            .find(|c| c.published.speed == Speed::U200 && c.published.roughness == Roughness::S02)
+            .and_then(|c| c.solid_only.curve.law.as_ref().ok())
+            .map(|l| l.n);
+        m.push_str(&format!(
+            "\n\"ours\" is the `solid-only` model C_t = η_c (m K_a)^{{1/2}}: it rises with \
+             deflection (n > 0, b > 0), where the paper's law falls (n < 0, b < 0). The `paper` \
+             model, Eqs. 14–17 as printed, is dominated by the liquid term (3/5)(A_n − A_a)³/A_a · \
+             μ0/(πh³), {} with A_n = {} m² ({}){}, which no c z^n + b with n ∈ [{}, {}] (MODEL.md \
+             §4.3) follows. The reproduction widens that range to [{}, {}], because MODEL.md's \
+             range excludes the solid-only law at σ = 0.2 µm, which wants n = {}; the last column \
+             shows what the wider range finds for the printed model. The paper's damping cannot \
+             be reproduced from its printed equations and inputs.\n",
+            self.liquid_median
+                .map_or("not computed".to_owned(), |v| format!("≈ {v:.0e} N·s/m")),
+            self.nominal_area_m2,
+            self.orders_text(),
+            if self.paper_has_minimum {
+                ", and its curve falls then rises"
+            } else {
+                ""
+            },
+            spec.n_min,
+            spec.n_max,
+            TRACK_B_DAMPING_N_RANGE.0,
+            TRACK_B_DAMPING_N_RANGE.1,
+            smooth_n.map_or("–".to_owned(), |n| format!("{n:.2}")),
+        ));
+        m
+    }
+}
+
+impl Table3 {
+    fn orders_text(&self) -> String {
+        match (self.liquid_median, self.paper_law_at_delta) {
+            (Some(l), Some(p)) if p > 0.0 => format!(
+                "{:.0} orders of magnitude above the {p:.2e} N·s/m that the paper's own Table 3 \
+                 law gives at its static deflection (0.4 µm, 200 km/h)",
+                (l / p).log10()
+            ),
+            _ => "not comparable with Table 3".to_owned(),
+        }
+    }
+}

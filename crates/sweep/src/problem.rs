@@ -1,0 +1,450 @@
+//! A scenario checked once and converted to SI: the built contact, the system, the settings of
+//! every step. Later steps take a [`Problem`] and never validate again.
+
+use serde::Serialize;
+use wheelrail_contact::{AsperityField, ContactError, RoughSurface, equivalent_modulus};
+use wheelrail_dynamics::{HbSettings, ModelKind, SweepSettings};
+use wheelrail_fitting::OffsetPowerLawSettings;
+use wheelrail_lubrication::{
+    CharacteristicSettings, DampingModel, LubricatedContact, Medium, SystemParams, Z0Rule,
+};
+use wheelrail_validate::{InvalidValue, finite, non_negative, poisson_ratio, positive};
+
+use crate::error::SweepError;
+use crate::limits::{self, check_count};
+use crate::scenario::{
+    BetaNRule, DynamicsSpec, KMH_TO_M_PER_S, MediumSpec, Method, Scenario, UM_TO_M,
+};
+
+/// The validated, SI form of a [`Scenario`] (one grid point: the grid itself is ignored; use
+/// [`Scenario::expand`]).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Problem {
+    /// The scenario it was built from.
+    pub scenario: Scenario,
+    /// The rough lubricated line contact.
+    pub contact: LubricatedContact,
+    /// The vibrating system.
+    pub system: SystemParams,
+    /// The characteristic curve's settings.
+    pub characteristic: CharacteristicSettings,
+    /// The scenario's damping model.
+    pub damping: DampingModel,
+    /// Whether the dynamics fall back to `solid-only` damping where `paper` damping is overdamped
+    /// or has no law.
+    pub solid_only_if_overdamped: bool,
+    /// The load of a single load-sharing solve (N).
+    pub load_n: f64,
+    /// The excitation ratio F_n.
+    pub excitation_ratio: f64,
+    /// The dynamics.
+    pub dynamics: DynamicsPlan,
+}
+
+/// The validated dynamics settings of a scenario (they need no contact: the dimensionless mode of
+/// the command line uses them alone).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DynamicsPlan {
+    /// Sweep or harmonic balance.
+    pub method: Method,
+    /// Taylor or full model.
+    pub model: ModelKind,
+    /// The sweeps.
+    pub sweep: SweepSettings,
+    /// Harmonic balance (its frequency window is the sweeps').
+    pub hb: HbSettings,
+    /// β_n in the chain.
+    pub beta_n_rule: BetaNRule,
+    /// Largest Z0 of the backbone.
+    pub z0_max: f64,
+    /// Backbone points.
+    pub backbone_points: u32,
+    /// Compute the cusp (with method `hb`) in a run.
+    pub cusp: bool,
+    /// Upper end of the cusp's fold curves (dimensionless F).
+    pub cusp_force_max: f64,
+}
+
+/// Smallest accepted Ω: below it a forcing period of 128 RK4 steps under-resolves the natural
+/// period.
+pub const OMEGA_MIN: f64 = 0.05;
+/// Largest accepted Ω.
+pub const OMEGA_MAX: f64 = 20.0;
+
+fn key_error(key: &'static str) -> impl Fn(InvalidValue) -> SweepError {
+    move |e| SweepError::InvalidScenario {
+        key,
+        value: e.value,
+        reason: e.reason.to_owned(),
+    }
+}
+
+/// `check(key, value)` with the error re-keyed to the scenario key.
+fn checked(
+    check: fn(&'static str, f64) -> Result<f64, InvalidValue>,
+    key: &'static str,
+    value: f64,
+) -> Result<f64, SweepError> {
+    check(key, value).map_err(key_error(key))
+}
+
+/// A count in `[min, max]`, as the `u32` the core crates take (`max` is below `u32::MAX`).
+fn count(
+    key: &'static str,
+    value: u64,
+    min: u64,
+    max: u64,
+    too_few: &'static str,
+) -> Result<u32, SweepError> {
+    check_count(key, value, max)?;
+    if value < min {
+        return Err(invalid(key, value as f64, too_few));
+    }
+    u32::try_from(value).map_err(|_| SweepError::TooMany { key, value, max })
+}
+
+fn invalid(key: &'static str, value: f64, reason: impl Into<String>) -> SweepError {
+    SweepError::InvalidScenario {
+        key,
+        value,
+        reason: reason.into(),
+    }
+}
+
+impl DynamicsSpec {
+    /// Checks the section and builds the dynamics settings.
+    ///
+    /// # Errors
+    /// [`SweepError::InvalidScenario`] or [`SweepError::TooMany`] naming the `dynamics.*` key.
+    pub fn plan(&self) -> Result<DynamicsPlan, SweepError> {
+        let omega_min = checked(positive, "dynamics.omega_min", self.omega_min)?;
+        let omega_max = checked(positive, "dynamics.omega_max", self.omega_max)?;
+        if omega_min < OMEGA_MIN {
+            return Err(invalid(
+                "dynamics.omega_min",
+                omega_min,
+                format!(
+                    "must be at least {OMEGA_MIN} (the RK4 step would under-resolve the natural period)"
+                ),
+            ));
+        }
+        if omega_max > OMEGA_MAX {
+            return Err(invalid(
+                "dynamics.omega_max",
+                omega_max,
+                format!(
+                    "must be at most {OMEGA_MAX} (the response there is the static or inertial limit)"
+                ),
+            ));
+        }
+        if omega_max <= omega_min {
+            return Err(invalid(
+                "dynamics.omega_max",
+                omega_max,
+                format!("must be greater than omega_min = {omega_min}"),
+            ));
+        }
+        let points = count(
+            "dynamics.points",
+            self.points,
+            2,
+            limits::SWEEP_POINTS,
+            "a sweep needs at least 2 points",
+        )?;
+        let harmonics = count(
+            "dynamics.harmonics",
+            self.harmonics,
+            1,
+            limits::HARMONICS,
+            "harmonic balance needs at least one harmonic",
+        )?;
+        let z0_max = checked(positive, "dynamics.z0_max", self.z0_max)?;
+        if z0_max > 1.0 {
+            return Err(invalid(
+                "dynamics.z0_max",
+                z0_max,
+                "must be at most 1 (Z0 = -1 is contact loss)",
+            ));
+        }
+        let backbone_points = count(
+            "dynamics.backbone_points",
+            self.backbone_points,
+            2,
+            limits::BACKBONE_POINTS,
+            "at least 2 points are needed",
+        )?;
+        let cusp_force_max = checked(positive, "dynamics.cusp_force_max", self.cusp_force_max)?;
+        let mut sweep = SweepSettings {
+            omega_min,
+            omega_max,
+            points,
+            refine_jumps: self.refine_jumps,
+            ..Default::default()
+        };
+        sweep.steady.integrator = self.integrator;
+        sweep.validate().map_err(dynamics_key_error)?;
+        let hb = HbSettings {
+            harmonics,
+            omega_min,
+            omega_max,
+            ..Default::default()
+        };
+        hb.validate().map_err(dynamics_key_error)?;
+        Ok(DynamicsPlan {
+            method: self.method,
+            model: self.model,
+            sweep,
+            hb,
+            beta_n_rule: self.beta_n_rule,
+            z0_max,
+            backbone_points,
+            cusp: self.cusp,
+            cusp_force_max,
+        })
+    }
+}
+
+/// A dynamics settings error re-keyed into the scenario's `dynamics.*` keys (the sweep checks
+/// above catch the user's values first; this names what remains).
+fn dynamics_key_error(e: wheelrail_dynamics::DynamicsError) -> SweepError {
+    use wheelrail_dynamics::DynamicsError as D;
+    let key = |field: &str| -> &'static str {
+        match field {
+            "omega_min" => "dynamics.omega_min",
+            "omega_max" => "dynamics.omega_max",
+            "points" => "dynamics.points",
+            "harmonics" => "dynamics.harmonics",
+            _ => "dynamics",
+        }
+    };
+    match e {
+        D::InvalidInput {
+            field,
+            value,
+            reason,
+        } => invalid(key(field), value, reason),
+        D::InvalidCount {
+            field,
+            value,
+            reason,
+        } => invalid(key(field), value as f64, reason),
+        other => SweepError::Dynamics(other),
+    }
+}
+
+impl Problem {
+    /// Checks every value of `scenario` (the ranges of MODEL.md §1 and the limits of
+    /// [`crate::limits`]) and builds the SI problem.
+    ///
+    /// # Errors
+    /// [`SweepError::InvalidScenario`], [`SweepError::TooMany`] or
+    /// [`SweepError::MissingScenarioValue`] naming the first offending key.
+    pub fn new(scenario: &Scenario) -> Result<Self, SweepError> {
+        let s = scenario;
+        let sigma_um = checked(positive, "surface.sigma_um", s.surface.sigma_um)?;
+        let density = checked(
+            positive,
+            "surface.asperity_density_per_m2",
+            s.surface.asperity_density_per_m2,
+        )?;
+        let radius_um = checked(
+            positive,
+            "surface.asperity_radius_um",
+            s.surface.asperity_radius_um,
+        )?;
+        let m = &s.materials;
+        let e1 = checked(
+            positive,
+            "materials.wheel_youngs_modulus_pa",
+            m.wheel_youngs_modulus_pa,
+        )?;
+        let nu1 = checked(
+            poisson_ratio,
+            "materials.wheel_poisson_ratio",
+            m.wheel_poisson_ratio,
+        )?;
+        let e2 = checked(
+            positive,
+            "materials.rail_youngs_modulus_pa",
+            m.rail_youngs_modulus_pa,
+        )?;
+        let nu2 = checked(
+            poisson_ratio,
+            "materials.rail_poisson_ratio",
+            m.rail_poisson_ratio,
+        )?;
+        let g = &s.geometry;
+        let radius_m = checked(positive, "geometry.wheel_radius_m", g.wheel_radius_m)?;
+        let length_m = checked(positive, "geometry.contact_length_m", g.contact_length_m)?;
+        let area = checked(positive, "geometry.nominal_area_m2", g.nominal_area_m2)?;
+        let o = &s.operation;
+        let speed_kmh = checked(positive, "operation.speed_kmh", o.speed_kmh)?;
+        if let Some(load) = o.load_kn {
+            checked(positive, "operation.load_kn", load)?;
+        }
+        let medium = match &o.medium {
+            MediumSpec::Preset(p) => p.medium(),
+            MediumSpec::Custom(c) => {
+                checked(
+                    positive,
+                    "operation.medium.inlet_viscosity_pa_s",
+                    c.inlet_viscosity_pa_s,
+                )?;
+                checked(positive, "operation.medium.density_kg_m3", c.density_kg_m3)?;
+                checked(
+                    non_negative,
+                    "operation.medium.pressure_viscosity_per_pa",
+                    c.pressure_viscosity_per_pa,
+                )?;
+                Medium::custom(
+                    c.name.clone(),
+                    c.inlet_viscosity_pa_s,
+                    c.density_kg_m3,
+                    c.pressure_viscosity_per_pa,
+                )?
+            }
+        };
+        let v = &s.vehicle;
+        checked(positive, "vehicle.wheel_mass_kg", v.wheel_mass_kg)?;
+        checked(positive, "vehicle.axle_load_t", v.axle_load_t)?;
+        checked(positive, "vehicle.gravity_m_per_s2", v.gravity_m_per_s2)?;
+        checked(
+            non_negative,
+            "vehicle.suspension_stiffness_n_per_m",
+            v.suspension_stiffness_n_per_m,
+        )?;
+        checked(
+            non_negative,
+            "vehicle.suspension_damping_n_s_per_m",
+            v.suspension_damping_n_s_per_m,
+        )?;
+        checked(
+            non_negative,
+            "vehicle.contact_loss_factor",
+            v.contact_loss_factor,
+        )?;
+        let excitation_ratio = checked(
+            non_negative,
+            "excitation.excitation_ratio",
+            s.excitation.excitation_ratio,
+        )?;
+        let characteristic = characteristic_settings(s)?;
+        let damping = s.characteristic.damping;
+        if let DampingModel::Given { c, n, b } = damping {
+            checked(finite, "characteristic.damping.c", c)?;
+            checked(finite, "characteristic.damping.n", n)?;
+            checked(finite, "characteristic.damping.b", b)?;
+        }
+        let dynamics = s.dynamics.plan()?;
+
+        let surface = RoughSurface::new(sigma_um * UM_TO_M, density, radius_um * UM_TO_M).map_err(
+            |e| match e {
+                ContactError::ImaginarySummitStd { product, minimum } => invalid(
+                    "surface.sigma_um",
+                    sigma_um,
+                    format!(
+                        "asperity density x asperity radius x roughness = {product:.6} must exceed \
+                         {minimum:.6}, otherwise the summit-height standard deviation is imaginary \
+                         (MODEL.md 2.2)"
+                    ),
+                ),
+                other => SweepError::Lubrication(other.into()),
+            },
+        )?;
+        let modulus =
+            equivalent_modulus(e1, nu1, e2, nu2).map_err(|e| SweepError::Lubrication(e.into()))?;
+        let field = AsperityField::new(surface, modulus, area)
+            .map_err(|e| SweepError::Lubrication(e.into()))?;
+        let contact = LubricatedContact::new(
+            field,
+            radius_m,
+            length_m,
+            medium,
+            speed_kmh * KMH_TO_M_PER_S,
+        )?;
+        let system = SystemParams {
+            mass_kg: v.wheel_mass_kg,
+            gravity_m_per_s2: v.gravity_m_per_s2,
+            static_load_n: s.static_load_n(),
+            suspension_stiffness_n_per_m: v.suspension_stiffness_n_per_m,
+            suspension_damping_n_s_per_m: v.suspension_damping_n_s_per_m,
+            loss_factor: v.contact_loss_factor,
+        };
+        Ok(Problem {
+            scenario: s.clone(),
+            contact,
+            system,
+            characteristic,
+            damping,
+            solid_only_if_overdamped: s.characteristic.solid_only_if_overdamped,
+            load_n: s.load_n(),
+            excitation_ratio,
+            dynamics,
+        })
+    }
+
+    /// The wheel's own weight m g (N), the reference load of z0 (MODEL.md §4.1).
+    pub fn wheel_weight_n(&self) -> f64 {
+        self.system.wheel_weight_n()
+    }
+}
+
+/// The characteristic-curve settings of a scenario.
+fn characteristic_settings(s: &Scenario) -> Result<CharacteristicSettings, SweepError> {
+    let c = &s.characteristic;
+    let low = checked(
+        positive,
+        "characteristic.window_low_factor",
+        c.window_low_factor,
+    )?;
+    let high = checked(
+        positive,
+        "characteristic.window_high_factor",
+        c.window_high_factor,
+    )?;
+    if low >= high {
+        return Err(invalid(
+            "characteristic.window_low_factor",
+            low,
+            format!("the load window [{low}, {high}] W_s is empty or inverted"),
+        ));
+    }
+    let points = count(
+        "characteristic.curve_points",
+        c.curve_points,
+        4,
+        limits::CURVE_POINTS,
+        "at least 4 points are needed to fit c z^n + b with an error estimate",
+    )?;
+    match c.z0 {
+        Z0Rule::FilmAtWheelWeight => {}
+        Z0Rule::FilmAtLoad { load_n } => {
+            checked(positive, "characteristic.z0.load_n", load_n)?;
+        }
+        Z0Rule::Given { z0_m } => {
+            checked(positive, "characteristic.z0.z0_m", z0_m)?;
+        }
+    }
+    let n_min = checked(finite, "characteristic.damping_n_min", c.damping_n_min)?;
+    let n_max = checked(finite, "characteristic.damping_n_max", c.damping_n_max)?;
+    if n_min >= n_max {
+        return Err(invalid(
+            "characteristic.damping_n_min",
+            n_min,
+            format!("the damping-index range [{n_min}, {n_max}] is empty or inverted"),
+        ));
+    }
+    let defaults = CharacteristicSettings::default();
+    Ok(CharacteristicSettings {
+        z0_rule: c.z0,
+        window_low_factor: low,
+        window_high_factor: high,
+        points: points as usize,
+        damping_fit: OffsetPowerLawSettings {
+            n_min,
+            n_max,
+            ..defaults.damping_fit
+        },
+        ..defaults
+    })
+}

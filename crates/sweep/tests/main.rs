@@ -1,0 +1,4 @@
+//! The sweep crate's integration tests, in one test binary.
+
+mod outputs;
+mod scenario;

@@ -1,0 +1,160 @@
+//! The crate graph of `docs/architecture.md`, enforced: `cargo metadata` lists each workspace
+//! crate's normal dependencies, and an edge the architecture forbids fails here.
+
+use std::collections::BTreeMap;
+
+use serde_json::Value;
+use wheelrail_tests::workspace_root;
+
+/// Each workspace crate and the workspace crates it may depend on (normal dependencies).
+/// Dependencies point down: the core crates know nothing of the pipeline, the generic ones
+/// (fitting, dynamics, ehl, plot, validate) nothing of wheels or rails.
+const ALLOWED: &[(&str, &[&str])] = &[
+    ("wheelrail-validate", &[]),
+    ("wheelrail-plot", &[]),
+    ("wheelrail-contact", &["wheelrail-validate"]),
+    ("wheelrail-fitting", &["wheelrail-validate"]),
+    ("wheelrail-dynamics", &["wheelrail-validate"]),
+    ("wheelrail-ehl", &["wheelrail-validate"]),
+    (
+        "wheelrail-lubrication",
+        &[
+            "wheelrail-contact",
+            "wheelrail-fitting",
+            "wheelrail-ehl",
+            "wheelrail-validate",
+        ],
+    ),
+    (
+        "wheelrail-sweep",
+        &[
+            "wheelrail-contact",
+            "wheelrail-lubrication",
+            "wheelrail-fitting",
+            "wheelrail-dynamics",
+            "wheelrail-ehl",
+            "wheelrail-validate",
+        ],
+    ),
+    (
+        "wheelrail-figures",
+        &[
+            "wheelrail-sweep",
+            "wheelrail-plot",
+            "wheelrail-dynamics",
+            "wheelrail-lubrication",
+        ],
+    ),
+    (
+        "wheelrail-cli",
+        &[
+            "wheelrail-sweep",
+            "wheelrail-figures",
+            "wheelrail-lubrication",
+            "wheelrail-dynamics",
+            "wheelrail-ehl",
+        ],
+    ),
+    (
+        "wheelrail-paper",
+        &[
+            "wheelrail-sweep",
+            "wheelrail-figures",
+            "wheelrail-plot",
+            "wheelrail-lubrication",
+            "wheelrail-dynamics",
+            "wheelrail-ehl",
+        ],
+    ),
+    (
+        "xtask",
+        &[
+            "wheelrail-paper",
+            "wheelrail-figures",
+            "wheelrail-sweep",
+            "wheelrail-ehl",
+        ],
+    ),
+    ("wheelrail-tests", &[]),
+];
+
+/// External crates that only the outer rooms (the command line, xtask) may use: a library user
+/// must not pay for argument parsing, progress bars or anyhow.
+const OUTER_ONLY: &[&str] = &["clap", "indicatif", "anyhow"];
+
+fn metadata() -> Value {
+    let out = std::process::Command::new(env!("CARGO"))
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--no-deps",
+            "--offline",
+        ])
+        .current_dir(workspace_root())
+        .output()
+        .expect("cargo metadata runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("cargo metadata prints JSON")
+}
+
+/// Each workspace package's normal dependencies.
+fn normal_dependencies() -> BTreeMap<String, Vec<String>> {
+    let m = metadata();
+    let packages = m["packages"].as_array().expect("packages");
+    packages
+        .iter()
+        .map(|p| {
+            let deps = p["dependencies"]
+                .as_array()
+                .expect("dependencies")
+                .iter()
+                .filter(|d| d["kind"].is_null())
+                .map(|d| d["name"].as_str().unwrap_or_default().to_owned())
+                .collect();
+            (p["name"].as_str().unwrap_or_default().to_owned(), deps)
+        })
+        .collect()
+}
+
+#[test]
+fn every_workspace_edge_is_allowed() {
+    let graph = normal_dependencies();
+    let allowed: BTreeMap<&str, &[&str]> = ALLOWED.iter().copied().collect();
+    let mut violations = Vec::new();
+    for (krate, deps) in &graph {
+        let Some(ok) = allowed.get(krate.as_str()) else {
+            violations.push(format!("{krate} is not in the architecture table"));
+            continue;
+        };
+        for d in deps {
+            let internal = graph.contains_key(d);
+            if internal && !ok.contains(&d.as_str()) {
+                violations.push(format!("{krate} -> {d}"));
+            }
+            let outer = matches!(krate.as_str(), "wheelrail-cli" | "xtask");
+            if !outer && OUTER_ONLY.contains(&d.as_str()) {
+                violations.push(format!("{krate} -> {d} (outer rooms only)"));
+            }
+        }
+    }
+    assert!(
+        violations.is_empty(),
+        "forbidden dependency edges (see docs/architecture.md): {violations:?}"
+    );
+}
+
+#[test]
+fn the_table_knows_every_crate() {
+    let graph = normal_dependencies();
+    for (krate, _) in ALLOWED {
+        // a crate of the table may not exist yet (ehl before it lands), but every crate that
+        // exists is in the table (the other test)
+        let _ = graph.contains_key(*krate);
+    }
+    assert!(graph.contains_key("wheelrail-sweep") && graph.contains_key("wheelrail-cli"));
+}
