@@ -2,6 +2,8 @@
 
 use thiserror::Error;
 
+use crate::types::{HbFailure, HbPoint, Stop};
+
 /// Everything that can go wrong in `wheelrail-dynamics`.
 ///
 /// Invalid input is reported before any integration starts, naming the offending field and its value.
@@ -38,7 +40,7 @@ pub enum DynamicsError {
         /// Forcing frequency of the run.
         omega: f64,
         /// Why it stopped.
-        stop: crate::integrate::Stop,
+        stop: Stop,
     },
     /// A time series is too short for the requested analysis.
     #[error("time series too short: {len} samples, need at least {min}")]
@@ -56,7 +58,7 @@ pub enum DynamicsError {
     )]
     HarmonicBalance {
         /// What went wrong.
-        reason: crate::hb::HbFailure,
+        reason: HbFailure,
         /// `Ω` where it happened (of the last good point when there is one).
         omega: f64,
         /// The forcing amplitude there.
@@ -68,7 +70,7 @@ pub enum DynamicsError {
         /// The continuation step at the failure (0 for a stand-alone solve).
         step: f64,
         /// The last point computed successfully (`None` when the failure is at the start).
-        last_good: Option<Box<crate::hb::HbPoint>>,
+        last_good: Option<Box<HbPoint>>,
     },
 }
 

@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::harmonics::{Basis, HarmonicSums};
 use crate::model::{Oscillator, Regime};
+use crate::types::{FailureReason, Stop};
 
 /// A state `(Z, Z')` of the oscillator.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -41,46 +42,6 @@ pub enum Integrator {
     /// Adaptive embedded Dormand–Prince 8(5,3) (ode_solvers' `Dop853`) with tolerances
     /// `adaptive_rtol`/`adaptive_atol`, sampled by dense output.
     Adaptive,
-}
-
-/// Why an integration run stopped before the requested number of periods.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
-pub enum Stop {
-    /// The model left its domain of definition ([`Regime::Undefined`]: for the Taylor model,
-    /// `1 + Z ≤ 0`).
-    ContactLoss {
-        /// Time `τ` (from the start of the run) of the step where it happened.
-        tau: f64,
-        /// `Z` at the offending stage.
-        z: f64,
-    },
-    /// The state became non-finite or `|Z|` exceeded the divergence bound.
-    Diverged {
-        /// Time `τ` (from the start of the run) of the period end where it was detected.
-        tau: f64,
-    },
-    /// The adaptive integrator failed (step-size underflow, step cap or stiffness detection).
-    IntegratorFailed {
-        /// Time `τ` (from the start of the run) reported by the integrator.
-        tau: f64,
-        /// Which failure.
-        reason: FailureReason,
-    },
-}
-
-/// Why the adaptive integrator failed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum FailureReason {
-    /// More than the step cap (100 000 steps per forcing period).
-    StepCap,
-    /// The step size fell below the rounding level of the time.
-    StepSizeUnderflow,
-    /// The stiffness detector of DOP853 fired (it is switched off by default; kept for completeness).
-    Stiffness,
-    /// The dense output did not cover the whole sampling grid.
-    DenseOutputShort,
 }
 
 /// Integration parameters shared by the block integrators (validated by the callers).

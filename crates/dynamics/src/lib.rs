@@ -274,6 +274,7 @@ mod integrate;
 mod model;
 mod steady;
 mod sweep;
+mod types;
 
 pub use backbone::{
     BackbonePoint, BackboneSettings, FreeVibration, FreeVibrationOutcome, free_vibration,
@@ -283,10 +284,10 @@ pub use error::{DynamicsError, Result};
 pub use harmonics::{Harmonics, Spectrum, spectrum};
 pub use hb::{
     BranchEnd, BranchSegment, Cusp, CuspDiagnostics, CuspSettings, Fold, FoldCurve, FoldCurveEnd,
-    FoldCurvePoint, FoldKind, HbBranch, HbDiagnostics, HbFailure, HbPoint, HbSettings,
-    SecondDerivatives, hb_branch, hb_cusp, hb_solutions_at, hb_solve,
+    FoldCurvePoint, FoldKind, HbBranch, HbDiagnostics, HbSettings, SecondDerivatives, hb_branch,
+    hb_cusp, hb_solutions_at, hb_solve,
 };
-pub use integrate::{FailureReason, Integrator, State, Stop};
+pub use integrate::{Integrator, State};
 pub use model::{
     FullModel, ModelKind, Oscillator, PowerLawModel, PowerLawParams, Regime, TaylorModel,
 };
@@ -294,4 +295,5 @@ pub use steady::{
     PointStatus, SteadyState, SteadyStateSettings, TimeSeries, integrate_periods, steady_state,
     steady_state_spectrum,
 };
-pub use sweep::{Direction, Jump, JumpKind, SweepPoint, SweepResult, SweepSettings, sweep};
+pub use sweep::{Jump, SweepPoint, SweepResult, SweepSettings, sweep};
+pub use types::{Direction, FailureReason, HbFailure, HbPoint, JumpKind, Stop};

@@ -5,8 +5,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{DynamicsError, Result, at_least, non_negative, positive};
 use crate::harmonics::{Harmonics, Spectrum, spectrum};
-use crate::integrate::{Engine, EngineConfig, Integrator, State, Stop};
+use crate::integrate::{Engine, EngineConfig, Integrator, State};
 use crate::model::Oscillator;
+use crate::types::Stop;
 
 /// Settings of the steady-state computation (integrator and settle rule).
 ///

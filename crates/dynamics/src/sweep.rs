@@ -6,6 +6,7 @@ use crate::error::{DynamicsError, Result, at_least, non_negative, positive};
 use crate::integrate::State;
 use crate::model::Oscillator;
 use crate::steady::{PointStatus, SteadyState, SteadyStateSettings, steady_state_unchecked};
+use crate::types::{Direction, JumpKind};
 
 /// Settings of a frequency sweep.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -153,26 +154,6 @@ impl SweepPoint {
             started_from_rest,
         }
     }
-}
-
-/// Sweep direction.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Direction {
-    /// `Ω` increasing.
-    Up,
-    /// `Ω` decreasing.
-    Down,
-}
-
-/// Whether `S1` rose or fell across a jump (in sweep order).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum JumpKind {
-    /// `S1` rose abruptly.
-    Rise,
-    /// `S1` fell abruptly.
-    Fall,
 }
 
 /// An abrupt change of `S1` between neighbouring points of a sweep.

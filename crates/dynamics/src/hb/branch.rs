@@ -10,10 +10,8 @@ use super::floquet::{Floquet, FloquetResult};
 use super::fold::locate_folds;
 use super::newton::{Constraint, Newton, NewtonControl, NewtonFailure, NewtonReport};
 use super::system::HbSystem;
-use super::{
-    BranchEnd, BranchSegment, FoldKind, HbBranch, HbDiagnostics, HbFailure, HbPoint, HbSettings,
-};
-use crate::sweep::Direction;
+use super::{BranchEnd, BranchSegment, FoldKind, HbBranch, HbDiagnostics, HbSettings};
+use crate::types::{Direction, HbFailure, HbPoint};
 
 /// Force stages tried, in turn, when Newton from the linear solution fails at the start.
 const FORCE_RAMPS: [u32; 3] = [4, 16, 64];

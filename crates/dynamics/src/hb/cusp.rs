@@ -9,9 +9,9 @@ use super::fold::{fold_scales, solve_fold_fixed_force};
 use super::newton::{Constraint, NewtonControl, NewtonFailure, NewtonReport};
 use super::system::FoldSystem;
 use super::{
-    Cusp, CuspDiagnostics, CuspSettings, FoldCurve, FoldCurveEnd, FoldCurvePoint, HbFailure,
-    HbPoint, SecondDerivatives,
+    Cusp, CuspDiagnostics, CuspSettings, FoldCurve, FoldCurveEnd, FoldCurvePoint, SecondDerivatives,
 };
+use crate::types::{HbFailure, HbPoint};
 
 /// Cap on the secant iterations locating the cusp.
 const LOCATE_MAX: u32 = 60;

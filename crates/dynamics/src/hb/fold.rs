@@ -1,13 +1,13 @@
 //! Fold location by Newton on the fold-extended system, and the classification of folds as the jumps
 //! of the sweeps.
 
-use crate::sweep::{Direction, JumpKind};
+use crate::types::{Direction, HbPoint, JumpKind};
 
 use super::SecondDerivatives;
 use super::branch::{Context, Trace, harmonic};
 use super::newton::{Constraint, NewtonFailure, NewtonReport};
 use super::system::FoldSystem;
-use super::{Fold, FoldKind, HbPoint};
+use super::{Fold, FoldKind};
 
 /// Two fold-system solutions closer than this (scaled) are the same fold.
 const SAME_FOLD: f64 = 1e-7;

@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{DynamicsError, Result, at_least, positive};
 use crate::model::{FullModel, Oscillator, PowerLawModel, TaylorModel};
-use crate::sweep::{Direction, JumpKind};
+use crate::types::{Direction, HbPoint, JumpKind};
 
 pub use branch::{hb_branch, hb_solutions_at, hb_solve};
 pub use cusp::hb_cusp;
@@ -289,49 +289,6 @@ impl HbSettings {
     }
 }
 
-/// One periodic solution `Z(θ) = c0 + Σ_k a_k cos kθ + b_k sin kθ`, `θ = Ωτ`, on a branch.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct HbPoint {
-    /// Forcing frequency `Ω`.
-    pub omega: f64,
-    /// Forcing amplitude `F`.
-    pub force: f64,
-    /// Mean `S0 = c0`.
-    pub s0: f64,
-    /// First-harmonic amplitude `S1 = √(a1² + b1²)`.
-    pub s1: f64,
-    /// Second-harmonic amplitude `S2 = √(a2² + b2²)` (0 for `H = 1`).
-    pub s2: f64,
-    /// First-harmonic phase `φ1 = atan2(−b1, a1)` of `S1 cos(Ωτ + φ1)` (as in [`crate::Harmonics`]).
-    pub phase1: f64,
-    /// Second-harmonic phase `φ2 = atan2(−b2, a2)`.
-    pub phase2: f64,
-    /// Both Floquet multipliers inside the unit circle (`floquet_max_abs < 1`).
-    pub stable: bool,
-    /// `max |μ|` of the two Floquet multipliers.
-    pub floquet_max_abs: f64,
-    /// The multipliers as `[re, im]` pairs (a real pair: the larger modulus first).
-    pub floquet_multipliers: [[f64; 2]; 2],
-    /// Smallest `Z` over the period (on the dense Floquet grid).
-    pub z_min: f64,
-    /// Largest `Z` over the period.
-    pub z_max: f64,
-    /// The orbit enters [`crate::Regime::Separated`] (full model: contact loss during the period).
-    pub contact_loss: bool,
-    /// `dΩ/ds`, the `Ω` component of the unit tangent in the scaled metric (its sign changes at a
-    /// fold). On a branch the tangent points along the continuation; for a point of [`hb_solve`] or
-    /// [`hb_solutions_at`] it is oriented towards increasing `Ω` (so only `|dΩ/ds|` is meaningful).
-    pub d_omega_ds: f64,
-    /// Scaled arclength from the start of its segment (0 for single points).
-    pub arclength: f64,
-    /// Newton iterations spent on this point.
-    pub newton_iterations: u32,
-    /// `max_i |R_i|` of the harmonic-balance residual at the solution.
-    pub residual: f64,
-    /// `[c0, a1, b1, a2, b2, …, aH, bH]`.
-    pub coefficients: Vec<f64>,
-}
-
 /// Where a sweep meets a fold, and what `S1` does there.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -469,26 +426,6 @@ pub struct HbBranch {
     pub jump_down_omega: Option<f64>,
     /// Work counters and set-up.
     pub diagnostics: HbDiagnostics,
-}
-
-/// What stopped a harmonic-balance computation (in [`DynamicsError::HarmonicBalance`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-#[non_exhaustive]
-pub enum HbFailure {
-    /// Newton's method did not converge within its cap (or diverged, or met a singular Jacobian).
-    NewtonFailed,
-    /// The continuation step fell below `step_min`.
-    StepBelowFloor,
-    /// The point cap was reached.
-    PointCap,
-    /// The start point's orbit loses contact (the Taylor model is undefined there; for the full
-    /// model harmonic balance is not applied beyond contact loss), so there is no branch to end on.
-    ContactLoss,
-    /// `hb_cusp`: the branch at `force_max` has no located fold (no hysteresis up to `force_max`).
-    NoFold,
-    /// `hb_cusp`: the fold curve returned to `force_max` without turning in `F`, or reached `F ≤ 0`.
-    CuspNotFound,
 }
 
 /// Settings of the two-parameter fold continuation in `(Ω, F)`.
