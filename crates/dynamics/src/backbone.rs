@@ -1,8 +1,9 @@
 //! Natural frequency against amplitude: the multiple-scales formula (Eq. 36) and a numerical backbone.
 
 use serde::{Deserialize, Serialize};
+use wheelrail_validate::{at_least, finite};
 
-use crate::error::{Result, at_least, finite};
+use crate::error::Result;
 use crate::integrate::rk4_step;
 use crate::model::{Oscillator, PowerLawParams, TaylorModel};
 

@@ -1,6 +1,7 @@
 //! The crate's error type.
 
 use thiserror::Error;
+use wheelrail_validate::{InvalidCount, InvalidValue};
 
 use crate::types::{HbFailure, HbPoint, Stop};
 
@@ -77,59 +78,23 @@ pub enum DynamicsError {
 /// Shorthand for results of this crate.
 pub type Result<T> = std::result::Result<T, DynamicsError>;
 
-/// Checks that `value` is finite.
-pub(crate) fn finite(field: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(DynamicsError::InvalidInput {
-            field,
-            value,
-            reason: "must be finite",
-        })
+// The shared input checks of `wheelrail-validate` become this crate's variants, so `?` applies them.
+impl From<InvalidValue> for DynamicsError {
+    fn from(e: InvalidValue) -> Self {
+        DynamicsError::InvalidInput {
+            field: e.field,
+            value: e.value,
+            reason: e.reason,
+        }
     }
 }
 
-/// Checks that `value` is finite and strictly positive.
-pub(crate) fn positive(field: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(DynamicsError::InvalidInput {
-            field,
-            value,
-            reason: "must be finite and > 0",
-        })
-    }
-}
-
-/// Checks that `value` is finite and non-negative.
-pub(crate) fn non_negative(field: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(DynamicsError::InvalidInput {
-            field,
-            value,
-            reason: "must be finite and >= 0",
-        })
-    }
-}
-
-/// Checks that a count is at least `min`.
-pub(crate) fn at_least(
-    field: &'static str,
-    value: u64,
-    min: u64,
-    reason: &'static str,
-) -> Result<()> {
-    if value >= min {
-        Ok(())
-    } else {
-        Err(DynamicsError::InvalidCount {
-            field,
-            value,
-            reason,
-        })
+impl From<InvalidCount> for DynamicsError {
+    fn from(e: InvalidCount) -> Self {
+        DynamicsError::InvalidCount {
+            field: e.field,
+            value: e.value,
+            reason: e.reason,
+        }
     }
 }

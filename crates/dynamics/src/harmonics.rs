@@ -12,6 +12,7 @@ use std::f64::consts::TAU;
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 use serde::{Deserialize, Serialize};
+use wheelrail_validate::{at_least, positive};
 
 use crate::error::{DynamicsError, Result};
 
@@ -51,7 +52,7 @@ impl Harmonics {
     /// [`DynamicsError::InvalidCount`] if `samples_per_period < 5` or `z.len()` is not a positive
     /// multiple of it.
     pub fn from_samples(z: &[f64], samples_per_period: usize) -> Result<Harmonics> {
-        crate::error::at_least(
+        at_least(
             "samples_per_period",
             samples_per_period as u64,
             5,
@@ -158,8 +159,8 @@ pub struct Spectrum {
 /// [`DynamicsError::SeriesTooShort`] for fewer than two periods of at least 5 samples;
 /// [`DynamicsError::InvalidCount`] if `z.len()` is not a multiple of `samples_per_period`.
 pub fn spectrum(z: &[f64], omega: f64, samples_per_period: usize) -> Result<Spectrum> {
-    crate::error::positive("omega", omega)?;
-    crate::error::at_least(
+    positive("omega", omega)?;
+    at_least(
         "samples_per_period",
         samples_per_period as u64,
         5,

@@ -5,8 +5,9 @@
 //! (which a later continuation in `F` needs).
 
 use serde::{Deserialize, Serialize};
+use wheelrail_validate::{finite, non_negative, positive};
 
-use crate::error::{Result, finite, non_negative, positive};
+use crate::error::Result;
 use crate::fastmath::PowTable;
 
 /// Where a model is at a given state.

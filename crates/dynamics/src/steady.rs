@@ -2,8 +2,9 @@
 //! settle.
 
 use serde::{Deserialize, Serialize};
+use wheelrail_validate::{at_least, finite, non_negative, positive};
 
-use crate::error::{DynamicsError, Result, at_least, non_negative, positive};
+use crate::error::{DynamicsError, Result};
 use crate::harmonics::{Harmonics, Spectrum, spectrum};
 use crate::integrate::{Engine, EngineConfig, Integrator, State};
 use crate::model::Oscillator;
@@ -178,8 +179,8 @@ fn validate_forcing(force: f64, omega: f64) -> Result<()> {
 }
 
 fn validate_state(start: State) -> Result<()> {
-    crate::error::finite("start.z", start.z)?;
-    crate::error::finite("start.v", start.v)?;
+    finite("start.z", start.z)?;
+    finite("start.v", start.v)?;
     Ok(())
 }
 

@@ -1,8 +1,9 @@
 //! Up and down frequency sweeps with jump detection.
 
 use serde::{Deserialize, Serialize};
+use wheelrail_validate::{at_least, non_negative, positive};
 
-use crate::error::{DynamicsError, Result, at_least, non_negative, positive};
+use crate::error::{DynamicsError, Result};
 use crate::integrate::State;
 use crate::model::Oscillator;
 use crate::steady::{PointStatus, SteadyState, SteadyStateSettings, steady_state_unchecked};

@@ -1,6 +1,8 @@
 //! Single points and pseudo-arclength continuation of the harmonic-balance branch in `Ω`.
 
-use crate::error::{DynamicsError, Result, finite, positive};
+use wheelrail_validate::{finite, positive};
+
+use crate::error::{DynamicsError, Result};
 use crate::model::Oscillator;
 
 use super::SecondDerivatives;

@@ -1,6 +1,8 @@
 //! Two-parameter continuation of the folds in `(Ω, F)` through the cusp.
 
-use crate::error::{DynamicsError, Result, positive};
+use wheelrail_validate::positive;
+
+use crate::error::{DynamicsError, Result};
 
 use super::aft::EvalFailure;
 use super::branch::{Context, hb_branch, scaled_unit};

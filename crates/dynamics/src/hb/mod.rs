@@ -15,7 +15,9 @@ mod system;
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{DynamicsError, Result, at_least, positive};
+use wheelrail_validate::{at_least, at_most, positive};
+
+use crate::error::{DynamicsError, Result};
 use crate::model::{FullModel, Oscillator, PowerLawModel, TaylorModel};
 use crate::types::{Direction, HbPoint, JumpKind};
 
@@ -189,13 +191,12 @@ impl HbSettings {
             1,
             "harmonic balance needs at least one harmonic",
         )?;
-        if self.harmonics > HARMONICS_MAX {
-            return Err(DynamicsError::InvalidCount {
-                field: "harmonics",
-                value: u64::from(self.harmonics),
-                reason: "at most 256 harmonics",
-            });
-        }
+        at_most(
+            "harmonics",
+            u64::from(self.harmonics),
+            u64::from(HARMONICS_MAX),
+            "at most 256 harmonics",
+        )?;
         let h = u64::from(self.harmonics);
         if let Some(m) = self.time_samples {
             at_least(
