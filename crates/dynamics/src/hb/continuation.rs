@@ -2,7 +2,6 @@
 //! tangent, new tangent from the same factorization), shared by the branch in `Ω` and the fold
 //! curves in `(Ω, F)`.
 
-use super::branch::scaled_unit;
 use super::newton::{Constraint, Newton, NewtonControl, NewtonFailure, NewtonReport};
 use super::system::System;
 
@@ -89,4 +88,21 @@ pub(crate) fn scaled_distance(a: &[f64], b: &[f64], scales: &[f64]) -> f64 {
         .map(|((x, y), s)| ((x - y) / s).powi(2))
         .sum::<f64>()
         .sqrt()
+}
+
+/// `out = z ./ scales`, normalized to unit length; returns false when the norm is not positive.
+pub(crate) fn scaled_unit(z: &[f64], scales: &[f64], out: &mut [f64]) -> bool {
+    let mut norm = 0.0;
+    for i in 0..z.len() {
+        out[i] = z[i] / scales[i];
+        norm += out[i] * out[i];
+    }
+    let norm = norm.sqrt();
+    if !(norm > 0.0 && norm.is_finite()) {
+        return false;
+    }
+    for o in out.iter_mut().take(z.len()) {
+        *o /= norm;
+    }
+    true
 }

@@ -5,8 +5,9 @@ use wheelrail_validate::positive;
 use crate::error::{DynamicsError, Result};
 
 use super::aft::EvalFailure;
-use super::branch::{Context, hb_branch, scaled_unit};
-use super::continuation::{StepRejection, Stepper, scaled_distance};
+use super::branch::hb_branch;
+use super::context::{Context, harmonic};
+use super::continuation::{StepRejection, Stepper, scaled_distance, scaled_unit};
 use super::fold::{fold_scales, solve_fold_fixed_force};
 use super::newton::{Constraint, NewtonControl, NewtonFailure, NewtonReport};
 use super::system::FoldSystem;
@@ -293,8 +294,8 @@ fn fold_point<M: SecondDerivatives>(ctx: &mut Context<'_, M>, uf: &[f64]) -> HbP
     let point = match ctx.floquet_at(&u) {
         Ok(fl) => ctx.make_point(&u, &fl, 0.0, 0.0, 0),
         Err(_) => {
-            let (s1, phase1) = super::branch::harmonic(&u[..n], 1);
-            let (s2, phase2) = super::branch::harmonic(&u[..n], 2);
+            let (s1, phase1) = harmonic(&u[..n], 1);
+            let (s2, phase2) = harmonic(&u[..n], 2);
             HbPoint {
                 omega: u[n],
                 force,

@@ -4,7 +4,8 @@
 use crate::types::{Direction, HbPoint, JumpKind};
 
 use super::SecondDerivatives;
-use super::branch::{Context, Trace, harmonic};
+use super::branch::Trace;
+use super::context::{Context, harmonic};
 use super::newton::{Constraint, NewtonFailure, NewtonReport};
 use super::system::FoldSystem;
 use super::{Fold, FoldKind};

@@ -5,12 +5,14 @@
 
 mod aft;
 mod branch;
+mod context;
 mod continuation;
 mod cusp;
 mod floquet;
 mod fold;
 mod linalg;
 mod newton;
+mod solve;
 mod system;
 
 use serde::{Deserialize, Serialize};
@@ -21,8 +23,9 @@ use crate::error::{DynamicsError, Result};
 use crate::model::{FullModel, Oscillator, PowerLawModel, TaylorModel};
 use crate::types::{Direction, HbPoint, JumpKind};
 
-pub use branch::{hb_branch, hb_solutions_at, hb_solve};
+pub use branch::hb_branch;
 pub use cusp::hb_cusp;
+pub use solve::{hb_solutions_at, hb_solve};
 
 /// Second partial derivatives of `g`, needed by the fold-extended systems (fold location and the
 /// two-parameter fold continuation), whose Jacobians contain `∂(J_x φ)/∂x`.
