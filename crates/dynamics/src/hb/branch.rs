@@ -7,10 +7,13 @@ use crate::types::{Direction, HbFailure, HbPoint};
 use super::SecondDerivatives;
 use super::aft::EvalFailure;
 use super::context::{Context, check};
-use super::continuation::{StepRejection, Stepper, scaled_distance, scaled_unit};
+use super::continuation::{
+    Curve, Halt, Parts, Rejection, Step, Steps, scaled_distance, scaled_unit, trace_curve,
+};
 use super::floquet::FloquetResult;
 use super::fold::locate_folds;
 use super::newton::{NewtonFailure, NewtonReport};
+use super::system::HbSystem;
 use super::{BranchEnd, BranchSegment, FoldKind, HbBranch, HbDiagnostics, HbSettings};
 
 /// The traced branch before fold location: points, their `u = [x, Ω]` and unit tangents.
@@ -115,24 +118,6 @@ pub fn hb_branch<M: SecondDerivatives>(
     })
 }
 
-/// An accepted step not yet added to the branch: `u`, tangent, Newton report, Floquet result.
-type Candidate = (Vec<f64>, Vec<f64>, NewtonReport, FloquetResult);
-
-/// Why a continuation step was rejected.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Rejection {
-    Step(StepRejection),
-    Undefined,
-}
-
-fn no_report() -> NewtonReport {
-    NewtonReport {
-        iterations: 0,
-        residual: f64::INFINITY,
-        step: 0.0,
-    }
-}
-
 /// Traces one segment from `omega_min` (`direction` Up, towards increasing `Ω`) or from `omega_max`
 /// (Down).
 fn trace<M: Oscillator>(ctx: &mut Context<'_, M>, direction: Direction) -> Result<Trace> {
@@ -143,7 +128,7 @@ fn trace<M: Oscillator>(ctx: &mut Context<'_, M>, direction: Direction) -> Resul
         Direction::Up => (s.omega_min, 1.0),
         Direction::Down => (s.omega_max, -1.0),
     };
-    let (mut u, stages) = ctx.start_at(omega_start)?;
+    let (u, stages) = ctx.start_at(omega_start)?;
     // Tangent at the start, oriented into the window: border row ±e_Ω.
     let mut row = vec![0.0; dim];
     row[n] = sign / ctx.window;
@@ -151,224 +136,229 @@ fn trace<M: Oscillator>(ctx: &mut Context<'_, M>, direction: Direction) -> Resul
     let mut t = vec![0.0; dim];
     ctx.newton
         .tangent_at(&mut ctx.sys, &u, &row, &mut z)
-        .map_err(|f| ctx.failure(f, omega_start, no_report(), 0.0, None))?;
+        .map_err(|f| ctx.failure(f, omega_start, NewtonReport::NONE, 0.0, None))?;
     if !scaled_unit(&z, &ctx.scales, &mut t) {
         t.fill(0.0);
         t[n] = sign;
     }
-    let fl = ctx
-        .contact_floquet_at(&u)
-        .map_err(|e| ctx.failure(NewtonFailure::Eval(e), omega_start, no_report(), 0.0, None))?;
+    let fl = ctx.contact_floquet_at(&u).map_err(|e| {
+        ctx.failure(
+            NewtonFailure::Eval(e),
+            omega_start,
+            NewtonReport::NONE,
+            0.0,
+            None,
+        )
+    })?;
     let first = ctx.make_point(&u, &fl, t[n], 0.0, ctx.iterations);
-    let mut trace = Trace {
+    let steps = Steps {
+        initial: s.step_initial,
+        min: s.step_min,
+        max: s.step_max,
+        grow: s.step_grow,
+        cos_turn: s.max_turn.cos(),
+        max_points: s.max_points as usize,
+        tolerance: s.newton_tolerance,
+        max_iterations: s.corrector_max_iterations,
+    };
+    let mut branch = Branch {
         points: vec![first],
         us: u.clone(),
         ts: t.clone(),
         brackets: Vec::new(),
-        end: BranchEnd::OmegaMax,
-        direction,
-        rejected: 0,
-        stages,
-        step_range: (f64::INFINITY, 0.0),
+        arclength: 0.0,
+        ctx,
     };
-    let cos_turn = s.max_turn.cos();
-    let mut ds = s.step_initial;
-    let mut arclength = 0.0;
-    let mut stepper = Stepper::new(dim);
-    let mut un = vec![0.0; dim];
-    let mut tn = vec![0.0; dim];
-    // After a step met the contact-loss boundary: bisection on the step length from the last point,
-    // `(valid, invalid, best valid candidate)`, so the branch ends within `step_min` of the boundary
-    // with a single extra point.
-    let mut bisect: Option<(f64, f64, Option<Candidate>)> = None;
-    loop {
-        if trace.points.len() >= s.max_points as usize {
-            let last = trace.points.last().expect("the branch has its start point");
-            return Err(DynamicsError::HarmonicBalance {
-                reason: HbFailure::PointCap,
-                omega: last.omega,
-                force: ctx.force(),
-                iterations: 0,
-                residual: last.residual,
-                step: ds,
-                last_good: Some(Box::new(last.clone())),
-            });
-        }
-        let ds_try = bisect.as_ref().map_or(ds, |(lo, hi, _)| 0.5 * (lo + hi));
-        let control = ctx.corrector(ds_try);
-        let result = stepper.step(
-            &mut ctx.newton,
-            &mut ctx.sys,
-            &u,
-            &t,
-            ds_try,
-            &ctx.scales,
-            control,
-            cos_turn,
-            &mut un,
-            &mut tn,
-        );
-        ctx.iterations += match &result {
-            Ok(r) | Err(StepRejection::Newton(_, r)) => r.iterations,
-            Err(StepRejection::Turn) => 0,
-        };
-        let outcome = match result {
-            Err(why) => Err(Rejection::Step(why)),
-            Ok(rep) => match ctx.contact_floquet_at(&un) {
-                Ok(fl) => Ok((rep, fl)),
-                Err(EvalFailure::Undefined { .. }) => Err(Rejection::Undefined),
-                Err(e) => Err(Rejection::Step(StepRejection::Newton(
-                    NewtonFailure::Eval(e),
-                    rep,
-                ))),
-            },
-        };
-        let omega_try = un[n];
-        let inside = omega_try <= s.omega_max && omega_try >= s.omega_min;
-        match (&outcome, bisect.as_mut()) {
-            (Ok((rep, fl)), Some((lo, hi, best))) if inside => {
-                *lo = ds_try;
-                *best = Some((un.clone(), tn.clone(), *rep, *fl));
-                if *hi - *lo >= s.step_min {
-                    continue;
-                }
-            }
-            (Err(_), Some((lo, hi, _))) => {
-                trace.rejected += 1;
-                *hi = ds_try;
-                if *hi - *lo >= s.step_min {
-                    continue;
-                }
-            }
-            _ => {}
-        }
-        if let Some((_, hi, best)) = bisect.take() {
-            if outcome.is_err() || hi - ds_try < s.step_min {
-                // The boundary is located: the best valid candidate is the last point.
-                if let Some((ub, tb, rep_b, fl_b)) = best {
-                    if (t[n] > 0.0) != (tb[n] > 0.0) {
-                        trace.brackets.push(trace.points.len() - 1);
-                    }
-                    let len = scaled_distance(&ub, &u, &ctx.scales);
-                    let p = ctx.make_point(&ub, &fl_b, tb[n], arclength + len, rep_b.iterations);
-                    trace.points.push(p);
-                    trace.us.extend_from_slice(&ub);
-                    trace.ts.extend_from_slice(&tb);
-                }
-                let last = trace.points.last().expect("the branch has its start point");
-                trace.end = BranchEnd::ContactLoss {
-                    omega: last.omega,
-                    z_min: last.z_min,
-                };
-                return Ok(trace);
-            }
-        }
-        let (rep, fl) = match outcome {
-            Ok(x) => x,
-            Err(why) => {
-                trace.rejected += 1;
-                // At the contact-loss boundary: the Taylor model is undefined beyond it; the full
-                // model's residual is not differentiable there (see the crate documentation).
-                let boundary = matches!(
-                    why,
-                    Rejection::Undefined
-                        | Rejection::Step(StepRejection::Newton(
-                            NewtonFailure::Eval(EvalFailure::Undefined { .. }),
-                            _
-                        ))
-                ) || ctx.sys.s.separated;
-                if boundary {
-                    bisect = Some((0.0, ds_try, None));
-                    continue;
-                }
-                ds *= 0.5;
-                if ds < s.step_min {
-                    let last = trace.points.last().expect("the branch has its start point");
-                    let (iterations, residual) = match why {
-                        Rejection::Step(StepRejection::Newton(_, r)) => (r.iterations, r.residual),
-                        _ => (0, 0.0),
-                    };
-                    return Err(DynamicsError::HarmonicBalance {
-                        reason: HbFailure::StepBelowFloor,
-                        omega: last.omega,
-                        force: ctx.force(),
-                        iterations,
-                        residual,
-                        step: ds,
-                        last_good: Some(Box::new(last.clone())),
-                    });
-                }
-                continue;
-            }
-        };
-        let omega = un[n];
-        if omega > s.omega_max || omega < s.omega_min {
-            // The end point exactly at the bound, from the chord between u and un.
-            let bound = if omega > s.omega_max {
-                s.omega_max
-            } else {
-                s.omega_min
-            };
-            let lambda = (bound - u[n]) / (omega - u[n]);
-            let mut ub: Vec<f64> = (0..dim).map(|i| u[i] + lambda * (un[i] - u[i])).collect();
-            ub[n] = bound;
-            let last = trace
-                .points
-                .last()
-                .expect("the branch has its start point")
-                .clone();
-            let rep_b = ctx
-                .solve_fixed(&mut ub)
-                .map_err(|(f, r)| ctx.failure(f, bound, r, ds, Some(&last)))?;
-            let mut tb = vec![0.0; dim];
-            if !ctx.tangent_after_fixed(&mut tb) {
-                tb.copy_from_slice(&tn);
-            }
-            let dot: f64 = (0..dim).map(|i| tb[i] * t[i]).sum();
-            if dot < 0.0 {
-                tb.iter_mut().for_each(|x| *x = -*x);
-            }
-            let flb = match ctx.contact_floquet_at(&ub) {
-                Ok(f) => f,
-                Err(EvalFailure::Undefined { .. }) => {
-                    trace.end = BranchEnd::ContactLoss {
-                        omega: last.omega,
-                        z_min: last.z_min,
-                    };
-                    return Ok(trace);
-                }
-                Err(e) => {
-                    return Err(ctx.failure(NewtonFailure::Eval(e), bound, rep_b, ds, Some(&last)));
-                }
-            };
-            let len_b = scaled_distance(&ub, &u, &ctx.scales);
-            if (t[n] > 0.0) != (tb[n] > 0.0) {
-                trace.brackets.push(trace.points.len() - 1);
-            }
-            let p = ctx.make_point(&ub, &flb, tb[n], arclength + len_b, rep_b.iterations);
-            trace.points.push(p);
-            trace.us.extend_from_slice(&ub);
-            trace.ts.extend_from_slice(&tb);
-            trace.end = if omega > s.omega_max {
-                BranchEnd::OmegaMax
-            } else {
-                BranchEnd::OmegaMin
-            };
-            return Ok(trace);
-        }
-        arclength += scaled_distance(&un, &u, &ctx.scales);
-        trace.step_range = (trace.step_range.0.min(ds), trace.step_range.1.max(ds));
+    let traced = trace_curve(&mut branch, u, t, &steps)?;
+    Ok(Trace {
+        points: branch.points,
+        us: branch.us,
+        ts: branch.ts,
+        brackets: branch.brackets,
+        end: traced.end,
+        direction,
+        rejected: traced.rejected,
+        stages,
+        step_range: traced.step_range,
+    })
+}
+
+/// A segment of the branch being traced: its points are periodic solutions whose orbits stay in
+/// contact, its domain is the frequency window, and it ends exactly on a bound of the window or at
+/// the contact-loss boundary.
+struct Branch<'c, 'a, M> {
+    ctx: &'c mut Context<'a, M>,
+    points: Vec<HbPoint>,
+    /// `u` of every point, flattened.
+    us: Vec<f64>,
+    /// Scaled unit tangent of every point, flattened.
+    ts: Vec<f64>,
+    /// Fold brackets, as in [`Trace::brackets`].
+    brackets: Vec<usize>,
+    /// Scaled arclength of the last point.
+    arclength: f64,
+}
+
+impl<M: Oscillator> Branch<'_, '_, M> {
+    /// Appends the point `un` (tangent `tn`, Floquet result `fl`) that follows `u` (tangent `t`),
+    /// and a fold bracket when `dΩ/ds` changed sign between them.
+    fn push(
+        &mut self,
+        (u, t): (&[f64], &[f64]),
+        (un, tn): (&[f64], &[f64]),
+        fl: &FloquetResult,
+        newton_iterations: u32,
+    ) {
+        let n = self.ctx.n;
+        self.arclength += scaled_distance(un, u, &self.ctx.scales);
         if (t[n] > 0.0) != (tn[n] > 0.0) {
-            trace.brackets.push(trace.points.len() - 1);
+            self.brackets.push(self.points.len() - 1);
         }
-        let p = ctx.make_point(&un, &fl, tn[n], arclength, rep.iterations);
-        trace.points.push(p);
-        trace.us.extend_from_slice(&un);
-        trace.ts.extend_from_slice(&tn);
-        u.copy_from_slice(&un);
-        t.copy_from_slice(&tn);
-        if rep.iterations <= 3 {
-            ds = (ds * s.step_grow).min(s.step_max);
+        let p = self
+            .ctx
+            .make_point(un, fl, tn[n], self.arclength, newton_iterations);
+        self.points.push(p);
+        self.us.extend_from_slice(un);
+        self.ts.extend_from_slice(tn);
+    }
+
+    fn last(&self) -> &HbPoint {
+        self.points.last().expect("the branch has its start point")
+    }
+
+    /// [`BranchEnd::ContactLoss`] at the last point.
+    fn contact_loss(&self) -> BranchEnd {
+        let last = self.last();
+        BranchEnd::ContactLoss {
+            omega: last.omega,
+            z_min: last.z_min,
+        }
+    }
+}
+
+impl<'a, M: Oscillator> Curve for Branch<'_, 'a, M> {
+    type System = HbSystem<'a, M>;
+    type Admitted = FloquetResult;
+    type End = BranchEnd;
+
+    // Beyond the boundary the Taylor model is undefined and the full model's residual is not
+    // differentiable (see the crate documentation): locate it and end the segment there.
+    const LOCATE_BOUNDARY: bool = true;
+
+    fn parts(&mut self) -> Parts<'_, HbSystem<'a, M>> {
+        let ctx = &mut *self.ctx;
+        Parts {
+            newton: &mut ctx.newton,
+            sys: &mut ctx.sys,
+            scales: &ctx.scales,
+            iterations: &mut ctx.iterations,
+        }
+    }
+
+    fn admit(
+        &mut self,
+        un: &[f64],
+        rep: NewtonReport,
+    ) -> std::result::Result<FloquetResult, Rejection> {
+        self.ctx
+            .contact_floquet_at(un)
+            .map_err(|e| Rejection::Newton(NewtonFailure::Eval(e), rep))
+    }
+
+    fn inside(&self, un: &[f64]) -> bool {
+        let s = &self.ctx.settings;
+        let omega = un[self.ctx.n];
+        omega <= s.omega_max && omega >= s.omega_min
+    }
+
+    fn accept(&mut self, step: Step<'_, FloquetResult>) -> Result<()> {
+        self.push(
+            (step.u, step.t),
+            (step.un, step.tn),
+            &step.admitted,
+            step.rep.iterations,
+        );
+        Ok(())
+    }
+
+    /// The end point exactly at the bound, from the chord between `u` and `un`.
+    fn exit(&mut self, step: Step<'_, FloquetResult>) -> Result<BranchEnd> {
+        let Step {
+            u, t, un, tn, ds, ..
+        } = step;
+        let s = self.ctx.settings;
+        let n = self.ctx.n;
+        let dim = n + 1;
+        let omega = un[n];
+        let bound = if omega > s.omega_max {
+            s.omega_max
+        } else {
+            s.omega_min
+        };
+        let lambda = (bound - u[n]) / (omega - u[n]);
+        let mut ub: Vec<f64> = (0..dim).map(|i| u[i] + lambda * (un[i] - u[i])).collect();
+        ub[n] = bound;
+        let last = self.last().clone();
+        let rep_b = self
+            .ctx
+            .solve_fixed(&mut ub)
+            .map_err(|(f, r)| self.ctx.failure(f, bound, r, ds, Some(&last)))?;
+        let mut tb = vec![0.0; dim];
+        if !self.ctx.tangent_after_fixed(&mut tb) {
+            tb.copy_from_slice(tn);
+        }
+        let dot: f64 = (0..dim).map(|i| tb[i] * t[i]).sum();
+        if dot < 0.0 {
+            tb.iter_mut().for_each(|x| *x = -*x);
+        }
+        let flb = match self.ctx.contact_floquet_at(&ub) {
+            Ok(f) => f,
+            Err(EvalFailure::Undefined { .. }) => return Ok(self.contact_loss()),
+            Err(e) => {
+                return Err(self.ctx.failure(
+                    NewtonFailure::Eval(e),
+                    bound,
+                    rep_b,
+                    ds,
+                    Some(&last),
+                ));
+            }
+        };
+        self.push((u, t), (&ub, &tb), &flb, rep_b.iterations);
+        Ok(if omega > s.omega_max {
+            BranchEnd::OmegaMax
+        } else {
+            BranchEnd::OmegaMin
+        })
+    }
+
+    fn halt(&mut self, _u: &[f64], halt: Halt) -> Result<BranchEnd> {
+        if halt.boundary {
+            return Ok(self.contact_loss());
+        }
+        let last = self.last();
+        let (iterations, residual) = halt.report.map_or((0, 0.0), |r| (r.iterations, r.residual));
+        Err(DynamicsError::HarmonicBalance {
+            reason: HbFailure::StepBelowFloor,
+            omega: last.omega,
+            force: self.ctx.force(),
+            iterations,
+            residual,
+            step: halt.ds,
+            last_good: Some(Box::new(last.clone())),
+        })
+    }
+
+    fn point_cap(&mut self, _u: &[f64], ds: f64) -> DynamicsError {
+        let last = self.last();
+        DynamicsError::HarmonicBalance {
+            reason: HbFailure::PointCap,
+            omega: last.omega,
+            force: self.ctx.force(),
+            iterations: 0,
+            residual: last.residual,
+            step: ds,
+            last_good: Some(Box::new(last.clone())),
         }
     }
 }

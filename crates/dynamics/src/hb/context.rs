@@ -90,14 +90,6 @@ impl<'a, M: Oscillator> Context<'a, M> {
         }
     }
 
-    pub(crate) fn corrector(&self, ds: f64) -> NewtonControl {
-        NewtonControl {
-            tolerance: self.settings.newton_tolerance,
-            max_iterations: self.settings.corrector_max_iterations,
-            max_step: 4.0 * ds + 1e-9,
-        }
-    }
-
     /// The response of the system linearized at rest, `u = [x, Ω]`.
     fn linear_guess(&self, omega: f64, force: f64) -> Vec<f64> {
         let mut u = vec![0.0; self.n + 1];

@@ -3,18 +3,19 @@
 use wheelrail_validate::positive;
 
 use crate::error::{DynamicsError, Result};
+use crate::types::{HbFailure, HbPoint};
 
-use super::aft::EvalFailure;
 use super::branch::hb_branch;
 use super::context::{Context, harmonic};
-use super::continuation::{StepRejection, Stepper, scaled_distance, scaled_unit};
+use super::continuation::{
+    Curve, Halt, Parts, Rejection, Step, Steps, scaled_distance, scaled_unit, trace_curve,
+};
 use super::fold::{fold_scales, solve_fold_fixed_force};
-use super::newton::{Constraint, NewtonControl, NewtonFailure, NewtonReport};
+use super::newton::{Constraint, NewtonFailure, NewtonReport};
 use super::system::FoldSystem;
 use super::{
     Cusp, CuspDiagnostics, CuspSettings, FoldCurve, FoldCurveEnd, FoldCurvePoint, SecondDerivatives,
 };
-use crate::types::{HbFailure, HbPoint};
 
 /// Cap on the secant iterations locating the cusp.
 const LOCATE_MAX: u32 = 60;
@@ -85,7 +86,7 @@ pub fn hb_cusp<M: SecondDerivatives>(
         return Err(newton_error(
             &mut ctx,
             NewtonFailure::Singular,
-            no_report(),
+            NewtonReport::NONE,
             &u,
             0.0,
         ));
@@ -93,136 +94,34 @@ pub fn hb_cusp<M: SecondDerivatives>(
     if t[2 * n + 1] > 0.0 {
         t.iter_mut().for_each(|v| *v = -*v);
     }
-
-    let cos_turn = settings.branch.max_turn.cos();
-    let mut stepper = Stepper::new(dim);
-    let mut un = vec![0.0; dim];
-    let mut tn = vec![0.0; dim];
-    let mut ds = settings.step_initial;
-    let mut descending = vec![curve_point(&ctx, &u)];
-    let mut ascending: Vec<FoldCurvePoint> = Vec::new();
-    let mut cusp_u: Option<(Vec<f64>, f64, u32)> = None;
-    let mut rejected = 0u32;
-    let mut end_u: Option<Vec<f64>> = None;
-    let mut boundary = false;
-    let mut second_end = FoldCurveEnd::ForceMax;
-    while end_u.is_none() {
-        if descending.len() + ascending.len() >= settings.max_points as usize {
-            return Err(fail(&mut ctx, HbFailure::PointCap, no_report(), &u, ds));
-        }
-        let control = NewtonControl {
-            max_step: 4.0 * ds + 1e-9,
-            ..ctx.corrector(ds)
-        };
-        let result = stepper.step(
-            &mut ctx.newton,
-            &mut fsys,
-            &u,
-            &t,
-            ds,
-            &scales,
-            control,
-            cos_turn,
-            &mut un,
-            &mut tn,
-        );
-        ctx.iterations += match &result {
-            Ok(r) | Err(StepRejection::Newton(_, r)) => r.iterations,
-            Err(StepRejection::Turn) => 0,
-        };
-        // An accepted fold point must keep its orbit in contact (as on the branch).
-        let result = result.and_then(|rep| {
-            let mut x = un[..n].to_vec();
-            x.push(un[2 * n]);
-            match ctx.contact_floquet_at(&x) {
-                Ok(_) => Ok(rep),
-                Err(e) => Err(StepRejection::Newton(NewtonFailure::Eval(e), rep)),
-            }
-        });
-        let rep = match result {
-            Ok(rep) => rep,
-            Err(why) => {
-                rejected += 1;
-                ds *= 0.5;
-                boundary |= matches!(
-                    why,
-                    StepRejection::Newton(NewtonFailure::Eval(EvalFailure::Undefined { .. }), _)
-                ) || fsys.hb.s.separated;
-                if ds < settings.step_min {
-                    let rep = match why {
-                        StepRejection::Newton(_, r) => r,
-                        StepRejection::Turn => no_report(),
-                    };
-                    if cusp_u.is_some() {
-                        // The second fold curve stops short of force_max: at the contact-loss
-                        // boundary, or where its corrector no longer converges.
-                        let (force, omega) = (u[2 * n + 1], u[2 * n]);
-                        second_end = if boundary {
-                            FoldCurveEnd::ContactLoss { force, omega }
-                        } else {
-                            FoldCurveEnd::NotConverged {
-                                force,
-                                omega,
-                                residual: rep.residual,
-                            }
-                        };
-                        end_u = Some(u.clone());
-                        continue;
-                    }
-                    let reason = if boundary {
-                        HbFailure::ContactLoss
-                    } else {
-                        HbFailure::StepBelowFloor
-                    };
-                    return Err(fail(&mut ctx, reason, rep, &u, ds));
-                }
-                continue;
-            }
-        };
-        boundary = false;
-        let (f_old, f_new) = (u[2 * n + 1], un[2 * n + 1]);
-        if f_new <= 0.0 {
-            return Err(fail(&mut ctx, HbFailure::CuspNotFound, rep, &u, ds));
-        }
-        if cusp_u.is_none() && tn[2 * n + 1] > 0.0 {
-            // dF/ds turned from − to +: the cusp lies between u and un.
-            let located = locate_cusp(&mut ctx, &mut fsys, &scales, &u, &t, &un)?;
-            cusp_u = Some(located);
-        } else if cusp_u.is_none() && f_new > force_max {
-            return Err(fail(&mut ctx, HbFailure::CuspNotFound, rep, &u, ds));
-        }
-        if cusp_u.is_some() && f_new > force_max {
-            // The end point at F = force_max on the chord.
-            let lambda = (force_max - f_old) / (f_new - f_old);
-            let mut ue: Vec<f64> = (0..dim).map(|i| u[i] + lambda * (un[i] - u[i])).collect();
-            ue[2 * n + 1] = force_max;
-            solve_fold_fixed_force(&mut ctx, &mut fsys, &mut ue, &scales, force_max)
-                .map_err(|(f, r)| newton_error(&mut ctx, f, r, &u, ds))?;
-            ascending.push(curve_point(&ctx, &ue));
-            end_u = Some(ue);
-            continue;
-        }
-        let p = curve_point(&ctx, &un);
-        if cusp_u.is_some() {
-            ascending.push(p);
-        } else {
-            descending.push(p);
-        }
-        u.copy_from_slice(&un);
-        t.copy_from_slice(&tn);
-        renormalize(&mut ctx, &mut fsys, &scales, &mut u, &mut t)?;
-        if rep.iterations <= 3 {
-            ds = (ds * settings.branch.step_grow).min(settings.step_max);
-        }
-    }
+    let steps = Steps {
+        initial: settings.step_initial,
+        min: settings.step_min,
+        max: settings.step_max,
+        grow: settings.branch.step_grow,
+        cos_turn: settings.branch.max_turn.cos(),
+        max_points: settings.max_points as usize,
+        tolerance: settings.branch.newton_tolerance,
+        max_iterations: settings.branch.corrector_max_iterations,
+    };
+    let mut curve = FoldCurves {
+        descending: vec![curve_point(n, &u)],
+        ascending: Vec::new(),
+        cusp: None,
+        ctx: &mut ctx,
+        fsys,
+        scales,
+        force_max,
+    };
+    let traced = trace_curve(&mut curve, u, t, &steps)?;
+    let (ue, second_end) = traced.end;
     let (cu, cusp_d_omega_ds, locate_iterations) =
-        cusp_u.expect("the loop ends only after the cusp");
-    let ue = end_u.expect("the loop ends with the end point");
-    let cusp_point = curve_point(&ctx, &cu);
+        curve.cusp.expect("the fold curve ends only after the cusp");
+    let cusp_point = curve_point(n, &cu);
     let mut first = vec![cusp_point];
-    first.extend(descending.iter().rev().copied());
+    first.extend(curve.descending.iter().rev().copied());
     let mut second = vec![cusp_point];
-    second.extend(ascending);
+    second.extend(curve.ascending);
     let end_omega = ue[2 * n];
     let partner = if matches!(second_end, FoldCurveEnd::ForceMax) {
         branch
@@ -257,7 +156,7 @@ pub fn hb_cusp<M: SecondDerivatives>(
         ],
         diagnostics: CuspDiagnostics {
             points: total_points,
-            rejected_steps: rejected,
+            rejected_steps: traced.rejected,
             newton_iterations: ctx.iterations,
             locate_iterations,
             cusp_d_omega_ds,
@@ -266,16 +165,153 @@ pub fn hb_cusp<M: SecondDerivatives>(
     })
 }
 
-fn no_report() -> NewtonReport {
-    NewtonReport {
-        iterations: 0,
-        residual: f64::INFINITY,
-        step: 0.0,
+/// The fold curve from the first fold at `force_max` down to the cusp and up the second fold curve:
+/// its points are folds whose orbits stay in contact, its domain is `0 < F ≤ force_max`, it ends
+/// at `force_max` (or, past the cusp, where the step falls below its floor).
+struct FoldCurves<'c, 'a, M> {
+    ctx: &'c mut Context<'a, M>,
+    fsys: FoldSystem<'a, M>,
+    /// Scales of `[x, φ, Ω, F]` in the metric.
+    scales: Vec<f64>,
+    force_max: f64,
+    /// From the first fold down to the cusp, in continuation order.
+    descending: Vec<FoldCurvePoint>,
+    /// Past the cusp, in continuation order (increasing `F`).
+    ascending: Vec<FoldCurvePoint>,
+    /// The located cusp: its `u`, `dΩ/ds` there and the secant iterations.
+    cusp: Option<(Vec<f64>, f64, u32)>,
+}
+
+impl<'a, M: SecondDerivatives> Curve for FoldCurves<'_, 'a, M> {
+    type System = FoldSystem<'a, M>;
+    type Admitted = ();
+    /// The last point and how the second fold curve ended.
+    type End = (Vec<f64>, FoldCurveEnd);
+
+    // The fold curves are continued past a rejection at the boundary (halving the step), so the
+    // cusp can still be reached; only the second curve may end there.
+    const LOCATE_BOUNDARY: bool = false;
+
+    fn parts(&mut self) -> Parts<'_, FoldSystem<'a, M>> {
+        Parts {
+            newton: &mut self.ctx.newton,
+            sys: &mut self.fsys,
+            scales: &self.scales,
+            iterations: &mut self.ctx.iterations,
+        }
+    }
+
+    /// A fold point must keep its orbit in contact (as on the branch).
+    fn admit(&mut self, un: &[f64], rep: NewtonReport) -> std::result::Result<(), Rejection> {
+        let n = self.ctx.n;
+        let mut x = un[..n].to_vec();
+        x.push(un[2 * n]);
+        match self.ctx.contact_floquet_at(&x) {
+            Ok(_) => Ok(()),
+            Err(e) => Err(Rejection::Newton(NewtonFailure::Eval(e), rep)),
+        }
+    }
+
+    fn inside(&self, un: &[f64]) -> bool {
+        let force = un[2 * self.ctx.n + 1];
+        !(force <= 0.0 || force > self.force_max)
+    }
+
+    fn accept(&mut self, step: Step<'_, ()>) -> Result<()> {
+        let n = self.ctx.n;
+        if self.cusp.is_none() && step.tn[2 * n + 1] > 0.0 {
+            // dF/ds turned from − to +: the cusp lies between u and un.
+            let located = locate_cusp(
+                self.ctx,
+                &mut self.fsys,
+                &self.scales,
+                step.u,
+                step.t,
+                step.un,
+            )?;
+            self.cusp = Some(located);
+        }
+        let p = curve_point(n, step.un);
+        if self.cusp.is_some() {
+            self.ascending.push(p);
+        } else {
+            self.descending.push(p);
+        }
+        renormalize(self.ctx, &mut self.fsys, &self.scales, step.un, step.tn)
+    }
+
+    /// Past `force_max` after the cusp: the end point at `F = force_max` on the chord. (`F ≤ 0`, or
+    /// past `force_max` without turning, is [`HbFailure::CuspNotFound`].)
+    fn exit(&mut self, step: Step<'_, ()>) -> Result<(Vec<f64>, FoldCurveEnd)> {
+        let n = self.ctx.n;
+        let Step {
+            u,
+            t,
+            un,
+            tn,
+            rep,
+            ds,
+            ..
+        } = step;
+        let (f_old, f_new) = (u[2 * n + 1], un[2 * n + 1]);
+        if f_new <= 0.0 {
+            return Err(fail(self.ctx, HbFailure::CuspNotFound, rep, u, ds));
+        }
+        if self.cusp.is_none() {
+            if tn[2 * n + 1] > 0.0 {
+                // The cusp lies between u and un, and so does force_max.
+                let located = locate_cusp(self.ctx, &mut self.fsys, &self.scales, u, t, un)?;
+                self.cusp = Some(located);
+            } else {
+                return Err(fail(self.ctx, HbFailure::CuspNotFound, rep, u, ds));
+            }
+        }
+        let force_max = self.force_max;
+        let lambda = (force_max - f_old) / (f_new - f_old);
+        let mut ue: Vec<f64> = (0..u.len())
+            .map(|i| u[i] + lambda * (un[i] - u[i]))
+            .collect();
+        ue[2 * n + 1] = force_max;
+        solve_fold_fixed_force(self.ctx, &mut self.fsys, &mut ue, &self.scales, force_max)
+            .map_err(|(f, r)| newton_error(self.ctx, f, r, u, ds))?;
+        self.ascending.push(curve_point(n, &ue));
+        Ok((ue, FoldCurveEnd::ForceMax))
+    }
+
+    /// Past the cusp the second fold curve stops short of `force_max` at its last point: at the
+    /// contact-loss boundary, or where its corrector no longer converges. Before the cusp it is an
+    /// error.
+    fn halt(&mut self, u: &[f64], halt: Halt) -> Result<(Vec<f64>, FoldCurveEnd)> {
+        let n = self.ctx.n;
+        let rep = halt.report.unwrap_or(NewtonReport::NONE);
+        if self.cusp.is_some() {
+            let (force, omega) = (u[2 * n + 1], u[2 * n]);
+            let end = if halt.boundary {
+                FoldCurveEnd::ContactLoss { force, omega }
+            } else {
+                FoldCurveEnd::NotConverged {
+                    force,
+                    omega,
+                    residual: rep.residual,
+                }
+            };
+            return Ok((u.to_vec(), end));
+        }
+        let reason = if halt.boundary {
+            HbFailure::ContactLoss
+        } else {
+            HbFailure::StepBelowFloor
+        };
+        Err(fail(self.ctx, reason, rep, u, halt.ds))
+    }
+
+    fn point_cap(&mut self, u: &[f64], ds: f64) -> DynamicsError {
+        fail(self.ctx, HbFailure::PointCap, NewtonReport::NONE, u, ds)
     }
 }
 
-fn curve_point<M: SecondDerivatives>(ctx: &Context<'_, M>, u: &[f64]) -> FoldCurvePoint {
-    let n = ctx.n;
+/// The point of a fold-system vector `u = [x, φ, Ω, F]` (`x` of length `n`).
+fn curve_point(n: usize, u: &[f64]) -> FoldCurvePoint {
     FoldCurvePoint {
         force: u[2 * n + 1],
         omega: u[2 * n],
@@ -372,12 +408,12 @@ fn renormalize<M: SecondDerivatives>(
     let mut z = vec![0.0; dim];
     ctx.newton
         .tangent_at(fsys, u, &row, &mut z)
-        .map_err(|f| newton_error(ctx, f, no_report(), u, 0.0))?;
+        .map_err(|f| newton_error(ctx, f, NewtonReport::NONE, u, 0.0))?;
     if !scaled_unit(&z, scales, t) {
         return Err(newton_error(
             ctx,
             NewtonFailure::Singular,
-            no_report(),
+            NewtonReport::NONE,
             u,
             0.0,
         ));

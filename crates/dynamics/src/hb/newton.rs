@@ -38,6 +38,15 @@ pub(crate) struct NewtonReport {
     pub(crate) step: f64,
 }
 
+impl NewtonReport {
+    /// The report of a solve that never ran (no iterations, residual never evaluated).
+    pub(crate) const NONE: Self = Self {
+        iterations: 0,
+        residual: f64::INFINITY,
+        step: 0.0,
+    };
+}
+
 /// Settings of one Newton run.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct NewtonControl {

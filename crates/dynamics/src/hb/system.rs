@@ -17,6 +17,9 @@ pub(crate) trait System {
     /// The residual (length `m`) and the `m × (m+1)` Jacobian at `u` (every entry is overwritten).
     fn eval(&mut self, u: &[f64], res: &mut [f64], jac: MatMut<'_, f64>)
     -> Result<(), EvalFailure>;
+
+    /// Whether a sample of the last model evaluation was in [`crate::Regime::Separated`].
+    fn separated(&self) -> bool;
 }
 
 /// `k²` of the coefficient at index `i` of `[c0, a1, b1, …]`.
@@ -75,6 +78,10 @@ impl<'a, M: Oscillator> HbSystem<'a, M> {
 impl<M: Oscillator> System for HbSystem<'_, M> {
     fn equations(&self) -> usize {
         self.n
+    }
+
+    fn separated(&self) -> bool {
+        self.s.separated
     }
 
     fn eval(
@@ -139,6 +146,10 @@ impl<'a, M: SecondDerivatives> FoldSystem<'a, M> {
 impl<M: SecondDerivatives> System for FoldSystem<'_, M> {
     fn equations(&self) -> usize {
         2 * self.hb.n + 1
+    }
+
+    fn separated(&self) -> bool {
+        self.hb.s.separated
     }
 
     fn eval(
