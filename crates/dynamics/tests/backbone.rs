@@ -1,8 +1,6 @@
 //! Natural frequency: Eq. 36 against the numerical backbone.
 
-mod common;
-
-use common::{Duffing, log_log_slope};
+use crate::common::{Duffing, log_log_slope};
 use wheelrail_dynamics::{
     BackboneSettings, DynamicsError, FreeVibrationOutcome, FullModel, PowerLawParams, TaylorModel,
     free_vibration, omega0_mms, omega0_mms_beta, taylor_backbone,

@@ -2,9 +2,7 @@
 //! the paper's cases against the RK4 steady states and sweeps, convergence in H, stability of the
 //! branches, fold classification, the cusp, and typed errors.
 
-mod common;
-
-use common::{Duffing, PAPER_CASES, PaperCase, SIGMA04};
+use crate::common::{Duffing, PAPER_CASES, PaperCase, SIGMA04, log_log_slope, proptest_config};
 use proptest::prelude::*;
 use wheelrail_dynamics::{
     BranchEnd, CuspSettings, Direction, DynamicsError, FoldCurveEnd, FoldKind, FullModel, HbBranch,
@@ -76,7 +74,7 @@ fn linear_limit_is_the_closed_form_with_exact_floquet_moduli() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(16))]
+    #![proptest_config(proptest_config(16))]
     #[test]
     fn linear_points_match_the_closed_form(zeta in 0.005_f64..0.5, omega in 0.2_f64..3.0,
                                           force in 1e-4_f64..0.1) {
@@ -158,7 +156,7 @@ fn duffing_quadrature_points_follow_the_first_order_backbone() {
         errs.push(err);
     }
     // The error is of fourth order in A (slope 4 in log–log).
-    let slope = common::log_log_slope(&amps, &errs);
+    let slope = log_log_slope(&amps, &errs);
     eprintln!("Duffing backbone: A = {amps:?}, |Ω² − 1 − 3A²/4| = {errs:?}, slope {slope:.3}");
     assert!((slope - 4.0).abs() < 0.3, "slope {slope}");
 }

@@ -1,8 +1,6 @@
 //! The integrators, the harmonic fit and the spectrum against closed forms.
 
-mod common;
-
-use common::log_log_slope;
+use crate::common::{SIGMA04, log_log_slope};
 use nalgebra::{DMatrix, DVector};
 use wheelrail_dynamics::{
     Harmonics, Integrator, PowerLawParams, State, SteadyStateSettings, TaylorModel,
@@ -207,7 +205,7 @@ fn spectrum_puts_each_harmonic_on_its_bin() {
 #[test]
 fn rk4_and_adaptive_agree_on_a_nonlinear_steady_state() {
     // The paper's σ = 0.4 µm case below resonance (Ω = 0.8, from rest): both settle to the same orbit.
-    let case = common::SIGMA04;
+    let case = SIGMA04;
     let model = TaylorModel::new(case.params());
     let r = steady_state(
         &model,
@@ -237,7 +235,7 @@ fn steady_state_spectrum_of_the_fig8_case() {
     // The paper's Fig. 8 (σ/R = 9.3e-7, i.e. σ = 0.4 µm; Ω = 0.88): first and second harmonics. The FFT
     // amplitudes at Ω and 2Ω over 16 whole periods equal S1 and S2 of the settled state to the settle
     // tolerance, and the mean bin is S0.
-    let case = common::SIGMA04;
+    let case = SIGMA04;
     let model = TaylorModel::new(case.params());
     let s = SteadyStateSettings::default();
     let (ss, spec) =

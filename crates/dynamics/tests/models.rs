@@ -1,8 +1,6 @@
 //! The models: equations, derivatives, regimes and parameter validation.
 
-mod common;
-
-use common::{PAPER_CASES, SIGMA04};
+use crate::common::{PAPER_CASES, SIGMA04, proptest_config};
 use proptest::prelude::*;
 use wheelrail_dynamics::{
     DynamicsError, FullModel, ModelKind, Oscillator, PowerLawModel, PowerLawParams, Regime,
@@ -107,7 +105,7 @@ fn run_time_choice_dispatches_to_the_same_model() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(proptest_config(64))]
 
     /// ∂g/∂Z and ∂g/∂Z' against central differences, for both models, in contact and (full model)
     /// separated, away from the switching point Z = −1.

@@ -1,9 +1,7 @@
 //! Frequency sweeps: the linear limit, the paper's softening and jumps, contact loss, determinism and
 //! RK4 against the adaptive integrator.
 
-mod common;
-
-use common::{Duffing, PAPER_CASES, PaperCase, SIGMA04};
+use crate::common::{Duffing, PAPER_CASES, PaperCase, SIGMA04};
 use wheelrail_dynamics::{
     Direction, FullModel, Integrator, JumpKind, ModelKind, PointStatus, PowerLawModel,
     PowerLawParams, State, SteadyStateSettings, SweepPoint, SweepResult, SweepSettings,

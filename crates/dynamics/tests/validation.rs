@@ -1,8 +1,6 @@
 //! Bad input to the solvers: typed errors naming the field, before any integration.
 
-mod common;
-
-use common::SIGMA04;
+use crate::common::SIGMA04;
 use wheelrail_dynamics::{
     DynamicsError, Harmonics, State, SteadyStateSettings, SweepSettings, TaylorModel,
     integrate_periods, spectrum, steady_state, steady_state_spectrum, sweep,

@@ -1,7 +1,19 @@
-//! Shared test fixtures: the paper's seven cases and a Duffing oscillator.
-#![allow(dead_code)]
+//! Shared test fixtures: the paper's seven cases, a Duffing oscillator, the property-test settings.
 
+use proptest::test_runner::{Config as ProptestConfig, FileFailurePersistence};
 use wheelrail_dynamics::{Oscillator, PowerLawParams};
+
+/// Property-test settings with `cases` cases whose failures persist beside the test's source file,
+/// in the committed `tests/<file>.proptest-regressions` (with `tests/main.rs` present, proptest's
+/// default would look under `proptest-regressions/` instead).
+pub fn proptest_config(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource(
+            "proptest-regressions",
+        ))),
+        ..ProptestConfig::with_cases(cases)
+    }
+}
 
 /// One of the paper's cases in dimensionless form.
 #[derive(Debug, Clone, Copy)]

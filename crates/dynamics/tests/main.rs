@@ -1,0 +1,11 @@
+//! The integration tests of `wheelrail-dynamics` in one binary (each file of `tests/` is a module),
+//! so the dependency tree is linked once.
+
+mod common;
+
+mod backbone;
+mod hb;
+mod integrators;
+mod models;
+mod sweep;
+mod validation;
