@@ -3,7 +3,7 @@
 //! The field quantities are checked against a direct numerical evaluation of the Greenwood–
 //! Williamson integrals over the summit-height distribution (tanh-sinh, `common/mod.rs`): that
 //! tests the scalings by σ_s, β, η and A_n independently of the tail-integral substitution.
-mod common;
+use crate::common;
 
 use wheelrail_contact::{AsperityField, ContactError, RoughSurface, equivalent_modulus};
 

@@ -5,6 +5,7 @@
 //!   differences;
 //! * monotonicity of F_ν in t for ν ≥ 0;
 //! * the limits t → ±∞: finite, never NaN, exactly 0 past underflow.
+use crate::common::proptest_config;
 use proptest::prelude::*;
 use wheelrail_contact::{TailOrder, gaussian_density, tail_integral, tail_integral_scaled};
 
@@ -34,7 +35,7 @@ fn derivative(o: TailOrder, t: f64) -> f64 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(proptest_config(256))]
 
     #[test]
     fn recurrence(t in -30.0f64..37.0) {

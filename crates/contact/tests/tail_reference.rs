@@ -9,7 +9,6 @@
 //! (statrs' erfc was tried as a closed-form check of F_0 and found to be off by 1.1e-13 at
 //! t = −2.7865 against mpmath, where this crate is off by 1e-16, so it is not used.)
 //! * the four values quoted in MODEL.md §2.3.
-mod common;
 #[path = "common/reference_values.rs"]
 mod reference_values;
 
@@ -91,7 +90,7 @@ fn dense_grid_against_tanh_sinh() {
     let mut t = -20.0;
     while t <= 37.0 {
         for o in TailOrder::ALL {
-            let exact = common::tail_integral_reference(o.nu(), t);
+            let exact = crate::common::tail_integral_reference(o.nu(), t);
             let r = rel(tail_integral(o, t), exact);
             worst = worst.max(r);
             assert!(r <= TOLERANCE_QUADRATURE, "{o:?}({t}): rel {r:e}");

@@ -1,9 +1,22 @@
 //! An independent quadrature for the tests: tanh-sinh (double exponential) on finite pieces,
 //! with a rational map for the infinite tail. It shares nothing with the crate's own
-//! Gauss–Legendre construction of the tail-integral tables.
-#![allow(dead_code)]
+//! Gauss–Legendre construction of the tail-integral tables. And the property-test settings.
 
 use std::f64::consts::FRAC_PI_2;
+
+use proptest::test_runner::{Config as ProptestConfig, FileFailurePersistence};
+
+/// Property-test settings with `cases` cases whose failures persist beside the test's source file,
+/// in the committed `tests/<file>.proptest-regressions` (with `tests/main.rs` present, proptest's
+/// default would look under `proptest-regressions/` instead).
+pub fn proptest_config(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource(
+            "proptest-regressions",
+        ))),
+        ..ProptestConfig::with_cases(cases)
+    }
+}
 
 /// ∫_a^b f by tanh-sinh, refining the step until two levels agree to `tol` (relative).
 pub fn tanh_sinh(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
