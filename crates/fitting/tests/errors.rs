@@ -1,8 +1,6 @@
 //! Every bad-data and bad-setting path returns its typed error (never a NaN, never a panic).
 
-mod common;
-
-use common::{SplitMix64, geomspace};
+use crate::common::{SplitMix64, geomspace};
 use wheelrail_fitting::{
     FitError, NlsSettings, OffsetPowerLawSettings, PowerLawSettings, fit_offset_power_law,
     fit_power_law,

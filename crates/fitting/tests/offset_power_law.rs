@@ -1,9 +1,7 @@
 //! The offset power law y = c x^n + b: recovery, an independent brute-force reference,
 //! coverage.
 
-mod common;
-
-use common::{SplitMix64, coverage_band, geomspace, rel};
+use crate::common::{SplitMix64, coverage_band, geomspace, proptest_config, rel};
 use proptest::prelude::*;
 use wheelrail_fitting::{
     BRENT, OffsetPowerLawSettings, ResidualSpace, Termination, fit_offset_power_law,
@@ -36,7 +34,7 @@ fn exact(
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(proptest_config(64))]
 
     /// n in [−2, −0.1] ∪ [0.1, 2]; c of either sign and of magnitude 10^-26 … 10^36 (the power
     /// term 10^-10 … 10^10 at scales 1e-8 … 1e3); b of either sign with |b| from 0.3 to 3 times

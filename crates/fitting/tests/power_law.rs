@@ -1,8 +1,6 @@
 //! The power law y = k x^α: recovery, an independent closed-form reference, coverage.
 
-mod common;
-
-use common::{SplitMix64, coverage_band, geomspace, rel};
+use crate::common::{SplitMix64, coverage_band, geomspace, proptest_config, rel};
 use proptest::prelude::*;
 use wheelrail_fitting::{
     FitError, PowerLawMethod, PowerLawSettings, ResidualSpace, Termination, fit_power_law,
@@ -25,7 +23,7 @@ fn exact(ln_k: f64, alpha: f64, s: f64, d: f64, n: usize) -> (Vec<f64>, Vec<f64>
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(proptest_config(64))]
 
     /// k from 1e-10 to 1e35, α from 0.3 to 6, x spanning 1 to 3 decades at scales 1e-8 to 1e3.
     #[test]

@@ -1,5 +1,19 @@
-//! Test helpers: a seeded generator (splitmix64 + Box–Muller) and the binomial coverage band.
-#![allow(dead_code)]
+//! Test helpers: a seeded generator (splitmix64 + Box–Muller), the binomial coverage band and the
+//! property-test settings.
+
+use proptest::test_runner::{Config as ProptestConfig, FileFailurePersistence};
+
+/// Property-test settings with `cases` cases whose failures persist beside the test's source file,
+/// in `tests/<file>.proptest-regressions` (with `tests/main.rs` present, proptest's default would
+/// look under `proptest-regressions/` instead).
+pub fn proptest_config(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource(
+            "proptest-regressions",
+        ))),
+        ..ProptestConfig::with_cases(cases)
+    }
+}
 
 /// splitmix64 (Steele, Lea & Flood 2014; the reference constants of Vigna's public-domain code).
 pub struct SplitMix64(u64);

@@ -1,0 +1,8 @@
+//! The integration tests of `wheelrail-fitting` in one binary (each file of `tests/` is a module),
+//! so the dependency tree is linked once.
+
+mod common;
+
+mod errors;
+mod offset_power_law;
+mod power_law;
