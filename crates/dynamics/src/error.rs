@@ -1,6 +1,9 @@
 //! The crate's error type.
 
 use thiserror::Error;
+use wheelrail_validate::{InvalidCount, InvalidValue};
+
+use crate::types::{HbFailure, HbPoint, Stop};
 
 /// Everything that can go wrong in `wheelrail-dynamics`.
 ///
@@ -38,7 +41,7 @@ pub enum DynamicsError {
         /// Forcing frequency of the run.
         omega: f64,
         /// Why it stopped.
-        stop: crate::integrate::Stop,
+        stop: Stop,
     },
     /// A time series is too short for the requested analysis.
     #[error("time series too short: {len} samples, need at least {min}")]
@@ -56,7 +59,7 @@ pub enum DynamicsError {
     )]
     HarmonicBalance {
         /// What went wrong.
-        reason: crate::hb::HbFailure,
+        reason: HbFailure,
         /// `Ω` where it happened (of the last good point when there is one).
         omega: f64,
         /// The forcing amplitude there.
@@ -68,66 +71,30 @@ pub enum DynamicsError {
         /// The continuation step at the failure (0 for a stand-alone solve).
         step: f64,
         /// The last point computed successfully (`None` when the failure is at the start).
-        last_good: Option<Box<crate::hb::HbPoint>>,
+        last_good: Option<Box<HbPoint>>,
     },
 }
 
 /// Shorthand for results of this crate.
 pub type Result<T> = std::result::Result<T, DynamicsError>;
 
-/// Checks that `value` is finite.
-pub(crate) fn finite(field: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(DynamicsError::InvalidInput {
-            field,
-            value,
-            reason: "must be finite",
-        })
+// The shared input checks of `wheelrail-validate` become this crate's variants, so `?` applies them.
+impl From<InvalidValue> for DynamicsError {
+    fn from(e: InvalidValue) -> Self {
+        DynamicsError::InvalidInput {
+            field: e.field,
+            value: e.value,
+            reason: e.reason,
+        }
     }
 }
 
-/// Checks that `value` is finite and strictly positive.
-pub(crate) fn positive(field: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(DynamicsError::InvalidInput {
-            field,
-            value,
-            reason: "must be finite and > 0",
-        })
-    }
-}
-
-/// Checks that `value` is finite and non-negative.
-pub(crate) fn non_negative(field: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(DynamicsError::InvalidInput {
-            field,
-            value,
-            reason: "must be finite and >= 0",
-        })
-    }
-}
-
-/// Checks that a count is at least `min`.
-pub(crate) fn at_least(
-    field: &'static str,
-    value: u64,
-    min: u64,
-    reason: &'static str,
-) -> Result<()> {
-    if value >= min {
-        Ok(())
-    } else {
-        Err(DynamicsError::InvalidCount {
-            field,
-            value,
-            reason,
-        })
+impl From<InvalidCount> for DynamicsError {
+    fn from(e: InvalidCount) -> Self {
+        DynamicsError::InvalidCount {
+            field: e.field,
+            value: e.value,
+            reason: e.reason,
+        }
     }
 }
