@@ -212,10 +212,11 @@ fn arg(f: &Flag) -> Arg {
         }
         Kind::Switch => a.action(ArgAction::SetTrue),
     };
-    if !matches!(f.kind, Kind::Switch) && !f.help.contains("[default:") {
-        if let Some(d) = default_text(f.key) {
-            help.push_str(&format!(" [default: {d}]"));
-        }
+    if !matches!(f.kind, Kind::Switch)
+        && !f.help.contains("[default:")
+        && let Some(d) = default_text(f.key)
+    {
+        help.push_str(&format!(" [default: {d}]"));
     }
     a.help(help)
 }

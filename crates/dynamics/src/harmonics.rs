@@ -58,7 +58,7 @@ impl Harmonics {
             5,
             "the 5-term fit needs more than 4 samples per period",
         )?;
-        if z.is_empty() || z.len() % samples_per_period != 0 {
+        if z.is_empty() || !z.len().is_multiple_of(samples_per_period) {
             return Err(DynamicsError::InvalidCount {
                 field: "samples",
                 value: z.len() as u64,
@@ -172,7 +172,7 @@ pub fn spectrum(z: &[f64], omega: f64, samples_per_period: usize) -> Result<Spec
             min: 2 * samples_per_period,
         });
     }
-    if z.len() % samples_per_period != 0 {
+    if !z.len().is_multiple_of(samples_per_period) {
         return Err(DynamicsError::InvalidCount {
             field: "samples",
             value: z.len() as u64,
@@ -189,7 +189,7 @@ pub fn spectrum(z: &[f64], omega: f64, samples_per_period: usize) -> Result<Spec
         .iter()
         .enumerate()
         .map(|(k, c)| {
-            let scale = if k == 0 || (len % 2 == 0 && k == half) {
+            let scale = if k == 0 || (len.is_multiple_of(2) && k == half) {
                 1.0
             } else {
                 2.0

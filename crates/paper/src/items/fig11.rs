@@ -37,15 +37,15 @@ pub fn compute(inputs: &Inputs) -> Result<Box<dyn Item>, PaperError> {
                     speed: Speed::U200,
                     medium,
                 };
-                if track == Track::B {
-                    if let Some(ch) = inputs.chain(key).filter(|c| c.oscillator.is_none()) {
-                        let why = ch
-                            .notes
-                            .iter()
-                            .find(|n| n.starts_with("no dynamics"))
-                            .cloned();
-                        without_dynamics.push((roughness, medium, why.unwrap_or_default()));
-                    }
+                if track == Track::B
+                    && let Some(ch) = inputs.chain(key).filter(|c| c.oscillator.is_none())
+                {
+                    let why = ch
+                        .notes
+                        .iter()
+                        .find(|n| n.starts_with("no dynamics"))
+                        .cloned();
+                    without_dynamics.push((roughness, medium, why.unwrap_or_default()));
                 }
                 jobs.push(Job {
                     track,
