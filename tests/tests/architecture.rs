@@ -58,6 +58,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     (
         "wheelrail-paper",
         &[
+            "wheelrail-fitting",
             "wheelrail-sweep",
             "wheelrail-figures",
             "wheelrail-plot",

@@ -154,19 +154,6 @@ pub fn run(a: &FrcArgs) -> Result<(), Failure> {
     match plan.method {
         Method::Sweep => {
             let report = frequency_response(&osc, &plan, source).map_err(fail)?;
-            if report
-                .sweep
-                .up
-                .iter()
-                .chain(&report.sweep.down)
-                .all(|p| p.s1.is_none())
-            {
-                return Err(Failure::Compute(format!(
-                    "every point of both sweeps stopped without a steady state (contact loss or \
-                     divergence) at F = {}: no response to report",
-                    crate::output::short(osc.force)
-                )));
-            }
             if a.json {
                 return print_json(&report);
             }

@@ -111,6 +111,20 @@ pub enum FitError {
         bound: f64,
     },
 
+    /// The fit converged but does not follow its data well enough to be used as a law
+    /// ([`crate::QualityGate`]).
+    #[error(
+        "no law follows this curve: {reason} (R² = {r_squared:.4}, max relative error {max_relative_error:.3})"
+    )]
+    PoorFit {
+        /// R² of the fit (in its residual space).
+        r_squared: f64,
+        /// Its largest relative error.
+        max_relative_error: f64,
+        /// Which threshold it fails, with the threshold.
+        reason: String,
+    },
+
     /// A result overflowed (for instance `k = exp(ln k)` beyond `f64::MAX`, or an interval end).
     #[error("{quantity} = {value} is not finite (overflow)")]
     NonFiniteResult {

@@ -86,4 +86,4 @@ pub use offset_power_law::{
 pub use power_law::{
     CLOSED_FORM_OLS, PowerLawFit, PowerLawMethod, PowerLawSettings, fit_power_law,
 };
-pub use stats::{Estimate, FitQuality, ResidualSpace};
+pub use stats::{Estimate, FitQuality, QualityGate, ResidualSpace};

@@ -109,7 +109,50 @@ pub struct FitQuality {
     pub residuals: Vec<f64>,
 }
 
+/// The quality a fit must reach to be used as a law: a fit below it is
+/// [`FitError::PoorFit`](crate::FitError::PoorFit), "no law follows this curve".
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
+pub struct QualityGate {
+    /// Smallest accepted R² (in the fit's residual space).
+    pub min_r_squared: f64,
+    /// Largest accepted `maxᵢ |ŷᵢ − yᵢ| / |yᵢ|`.
+    pub max_relative_error: f64,
+}
+
+impl Default for QualityGate {
+    /// R² ≥ 0.9 and a largest relative error of at most 50 %: a law that misses some point by
+    /// more than half its value, or explains less than 90 % of the variation, does not summarise
+    /// its curve.
+    fn default() -> Self {
+        QualityGate {
+            min_r_squared: 0.9,
+            max_relative_error: 0.5,
+        }
+    }
+}
+
 impl FitQuality {
+    /// Whether the fit passes `gate`.
+    ///
+    /// # Errors
+    /// [`FitError::PoorFit`](crate::FitError::PoorFit) naming the threshold it fails.
+    pub fn check(&self, gate: &QualityGate) -> Result<(), crate::FitError> {
+        // a NaN figure fails the gate
+        let passes = |v: f64, lo: f64, hi: f64| v.is_finite() && v >= lo && v <= hi;
+        let reason = if !passes(self.r_squared, gate.min_r_squared, f64::INFINITY) {
+            format!("R² below {}", gate.min_r_squared)
+        } else if !passes(self.max_relative_error, 0.0, gate.max_relative_error) {
+            format!("max relative error above {}", gate.max_relative_error)
+        } else {
+            return Ok(());
+        };
+        Err(crate::FitError::PoorFit {
+            r_squared: self.r_squared,
+            max_relative_error: self.max_relative_error,
+            reason,
+        })
+    }
+
     /// Assemble the figures from residuals, `SS_tot` and the maximum relative error.
     pub(crate) fn new(
         residual_space: ResidualSpace,

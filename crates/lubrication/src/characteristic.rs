@@ -8,7 +8,7 @@
 
 use wheelrail_fitting::{
     FitError, OffsetPowerLawFit, OffsetPowerLawSettings, PowerLawFit, PowerLawSettings,
-    fit_offset_power_law, fit_power_law,
+    QualityGate, fit_offset_power_law, fit_power_law,
 };
 use wheelrail_validate::{finite, non_negative, positive};
 
@@ -242,6 +242,12 @@ pub struct CharacteristicSettings {
     pub stiffness_fit: PowerLawSettings,
     /// The damping fit (Eq. 18).
     pub damping_fit: OffsetPowerLawSettings,
+    /// The quality both laws must reach to be used (a fit below it is "no law follows this
+    /// curve").
+    pub gate: QualityGate,
+    /// A damping exponent within this fraction of the search range `[n_min, n_max]` from a
+    /// bound is "on the bound": the true optimum lies outside the range, so no law is given.
+    pub exponent_bound_margin: f64,
 }
 
 impl Default for CharacteristicSettings {
@@ -254,6 +260,8 @@ impl Default for CharacteristicSettings {
             load_share: LoadShareSettings::default(),
             stiffness_fit: PowerLawSettings::default(),
             damping_fit: OffsetPowerLawSettings::default(),
+            gate: QualityGate::default(),
+            exponent_bound_margin: 1e-3,
         }
     }
 }
@@ -391,6 +399,7 @@ pub fn characterize(
     let z: Vec<f64> = curve.iter().map(|p| p.deflection_m).collect();
     let f: Vec<f64> = curve.iter().map(|p| p.force_n).collect();
     let stiffness_fit = fit_power_law(&z, &f, &settings.stiffness_fit)?;
+    stiffness_fit.quality.check(&settings.gate)?;
     Ok(Characteristic {
         z0_m,
         reference_load_n,
@@ -417,8 +426,9 @@ impl Characteristic {
         contact: &LubricatedContact,
         system: &SystemParams,
         model: &DampingModel,
-        fit: &OffsetPowerLawSettings,
+        settings: &CharacteristicSettings,
     ) -> Result<DampingCurve, LubricationError> {
+        let fit = &settings.damping_fit;
         system.validate()?;
         if let DampingModel::Given { c, n, b } = *model {
             finite("damping_c", c)?;
@@ -458,12 +468,14 @@ impl Characteristic {
             _ => {
                 let z = self.deflections_m();
                 let ct: Vec<f64> = points.iter().map(|p| p.damping_n_s_per_m).collect();
-                fit_offset_power_law(&z, &ct, fit).map(|fit| DampingLaw {
-                    c: fit.c.value,
-                    n: fit.n.value,
-                    b: fit.b.value,
-                    fit: Some(fit),
-                })
+                fit_offset_power_law(&z, &ct, fit)
+                    .and_then(|f| gated(f, settings))
+                    .map(|fit| DampingLaw {
+                        c: fit.c.value,
+                        n: fit.n.value,
+                        b: fit.b.value,
+                        fit: Some(fit),
+                    })
             }
         };
         Ok(DampingCurve {
@@ -472,6 +484,25 @@ impl Characteristic {
             law,
         })
     }
+}
+
+/// The fit if it passes the quality gate and its exponent is clear of the search bounds.
+fn gated(
+    f: OffsetPowerLawFit,
+    settings: &CharacteristicSettings,
+) -> Result<OffsetPowerLawFit, FitError> {
+    let (lo, hi) = (settings.damping_fit.n_min, settings.damping_fit.n_max);
+    let margin = settings.exponent_bound_margin * (hi - lo);
+    for bound in [lo, hi] {
+        if (f.n.value - bound).abs() <= margin {
+            return Err(FitError::MinimumAtBound {
+                n: f.n.value,
+                bound,
+            });
+        }
+    }
+    f.quality.check(&settings.gate)?;
+    Ok(f)
 }
 
 fn film(

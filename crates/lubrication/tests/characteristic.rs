@@ -41,9 +41,7 @@ fn with_damping(
     model: DampingModel,
 ) -> (wheelrail_lubrication::Characteristic, DampingCurve) {
     let ch = characterize(contact, &system(), &settings()).unwrap();
-    let d = ch
-        .damping(contact, &system(), &model, &settings().damping_fit)
-        .unwrap();
+    let d = ch.damping(contact, &system(), &model, &settings()).unwrap();
     (ch, d)
 }
 
@@ -212,16 +210,74 @@ fn bad_windows_are_typed_errors() {
     )
     .unwrap();
     assert!(given.reference_load_n.is_none() && (given.z0_m - 2e-6).abs() < 1e-22);
+    // z0 at 1e4 N is honoured (with the gate open: that z0 bends the curve, see below)
+    let open = wheelrail_fitting::QualityGate {
+        min_r_squared: 0.0,
+        max_relative_error: f64::INFINITY,
+    };
     let at = characterize(
+        &c,
+        &system(),
+        &CharacteristicSettings {
+            z0_rule: Z0Rule::FilmAtLoad { load_n: 1e4 },
+            gate: open,
+            ..d()
+        },
+    )
+    .unwrap();
+    assert_eq!(at.reference_load_n, Some(1e4));
+    // with the default gate the same curve has no law: its power law misses a point by 56 %
+    match characterize(
         &c,
         &system(),
         &CharacteristicSettings {
             z0_rule: Z0Rule::FilmAtLoad { load_n: 1e4 },
             ..d()
         },
+    ) {
+        Err(LubricationError::Fit(wheelrail_fitting::FitError::PoorFit {
+            max_relative_error,
+            ..
+        })) => {
+            let fit = &at.stiffness_fit.quality;
+            assert_eq!(
+                max_relative_error.to_bits(),
+                fit.max_relative_error.to_bits()
+            );
+            assert!(max_relative_error > 0.5);
+        }
+        other => panic!("expected PoorFit, got {:?}", other.map(|_| ())),
+    }
+}
+
+/// The quality gate on the damping law: the solid-only law of the leaf-juice film at 0.5 µm sits
+/// on the bound of a [−3, 3] search (the film carries nearly all the load, C_a collapses), and is
+/// refused as "on the bound"; water's law passes.
+#[test]
+fn damping_laws_below_the_gate_are_not_laws() {
+    let water = contact(0.4, 200.0);
+    let (_, d) = with_damping(&water, DampingModel::SolidOnly);
+    assert!(d.law.is_ok());
+    let e = wheelrail_contact::equivalent_modulus(2.06e11, 0.3, 2.06e11, 0.3).unwrap();
+    let s = RoughSurface::new(0.5e-6, 1.0e10, 20e-6).unwrap();
+    let field = AsperityField::new(s, e, 0.01).unwrap();
+    let leaf = LubricatedContact::new(
+        field,
+        0.43,
+        0.015,
+        MediumPreset::LeafJuice.medium(),
+        200.0 / 3.6,
     )
     .unwrap();
-    assert_eq!(at.reference_load_n, Some(1e4));
+    let (_, d) = with_damping(&leaf, DampingModel::SolidOnly);
+    assert!(
+        matches!(
+            d.law,
+            Err(wheelrail_fitting::FitError::MinimumAtBound { .. })
+        ),
+        "{:?}",
+        d.law
+    );
 }
 
 /// MODEL.md §5.1 with the paper's Table 2/3 fits at σ = 0.4 µm, 200 km/h. Expected values from an

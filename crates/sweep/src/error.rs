@@ -53,6 +53,15 @@ pub enum SweepError {
         /// Why, and what to do.
         reason: String,
     },
+    /// Every point of both sweeps stopped without a steady state (contact loss or divergence).
+    #[error(
+        "every point of both sweeps stopped without a steady state (contact loss or divergence) \
+         at F = {force:e}: no response to report"
+    )]
+    NoSteadyState {
+        /// The dimensionless forcing.
+        force: f64,
+    },
     /// A computed output is not finite: the step and the input that led to it.
     #[error("{step} gave {quantity} = {value}, which is not finite ({context})")]
     NonFinite {

@@ -13,7 +13,8 @@ use wheelrail_validate::{InvalidValue, finite, non_negative, poisson_ratio, posi
 use crate::error::SweepError;
 use crate::limits::{self, check_count};
 use crate::scenario::{
-    BetaNRule, DynamicsSpec, KMH_TO_M_PER_S, MediumSpec, Method, Scenario, UM_TO_M,
+    BetaNRule, DynamicsSpec, KMH_TO_M_PER_S, KN_TO_N, MediumSpec, Method, Scenario, TONNE_TO_KG,
+    UM_TO_M,
 };
 
 /// The validated, SI form of a [`Scenario`] (one grid point: the grid itself is ignored; use
@@ -101,6 +102,21 @@ fn count(
         return Err(invalid(key, value as f64, too_few));
     }
     u32::try_from(value).map_err(|_| SweepError::TooMany { key, value, max })
+}
+
+/// `user × factor`, the SI value of a positive input, which must stay finite and positive after
+/// the conversion (1e-320 µm underflows to 0 m; 1e308 kN overflows).
+fn to_si(key: &'static str, user: f64, factor: f64) -> Result<f64, SweepError> {
+    let v = user * factor;
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(invalid(
+            key,
+            user,
+            "is outside the range of numbers once converted to SI units",
+        ))
+    }
 }
 
 fn invalid(key: &'static str, value: f64, reason: impl Into<String>) -> SweepError {
@@ -279,8 +295,13 @@ impl Problem {
         let area = checked(positive, "geometry.nominal_area_m2", g.nominal_area_m2)?;
         let o = &s.operation;
         let speed_kmh = checked(positive, "operation.speed_kmh", o.speed_kmh)?;
+        let speed_m_per_s = to_si("operation.speed_kmh", speed_kmh, KMH_TO_M_PER_S)?;
         if let Some(load) = o.load_kn {
-            checked(positive, "operation.load_kn", load)?;
+            to_si(
+                "operation.load_kn",
+                checked(positive, "operation.load_kn", load)?,
+                KN_TO_N,
+            )?;
         }
         let medium = match &o.medium {
             MediumSpec::Preset(p) => p.medium(),
@@ -306,8 +327,19 @@ impl Problem {
         };
         let v = &s.vehicle;
         checked(positive, "vehicle.wheel_mass_kg", v.wheel_mass_kg)?;
-        checked(positive, "vehicle.axle_load_t", v.axle_load_t)?;
+        to_si(
+            "vehicle.axle_load_t",
+            checked(positive, "vehicle.axle_load_t", v.axle_load_t)?,
+            TONNE_TO_KG,
+        )?;
         checked(positive, "vehicle.gravity_m_per_s2", v.gravity_m_per_s2)?;
+        if !s.static_load_n().is_finite() {
+            return Err(invalid(
+                "vehicle.wheel_mass_kg",
+                v.wheel_mass_kg,
+                "makes the static load m g + P0 g overflow",
+            ));
+        }
         checked(
             non_negative,
             "vehicle.suspension_stiffness_n_per_m",
@@ -337,31 +369,28 @@ impl Problem {
         }
         let dynamics = s.dynamics.plan()?;
 
-        let surface = RoughSurface::new(sigma_um * UM_TO_M, density, radius_um * UM_TO_M).map_err(
-            |e| match e {
-                ContactError::ImaginarySummitStd { product, minimum } => invalid(
-                    "surface.sigma_um",
-                    sigma_um,
-                    format!(
-                        "asperity density x asperity radius x roughness = {product:.6} must exceed \
+        let surface = RoughSurface::new(
+            to_si("surface.sigma_um", sigma_um, UM_TO_M)?,
+            density,
+            to_si("surface.asperity_radius_um", radius_um, UM_TO_M)?,
+        )
+        .map_err(|e| match e {
+            ContactError::ImaginarySummitStd { product, minimum } => invalid(
+                "surface.sigma_um",
+                sigma_um,
+                format!(
+                    "asperity density x asperity radius x roughness = {product:.6} must exceed \
                          {minimum:.6}, otherwise the summit-height standard deviation is imaginary \
                          (MODEL.md 2.2)"
-                    ),
                 ),
-                other => SweepError::Lubrication(other.into()),
-            },
-        )?;
+            ),
+            other => SweepError::Lubrication(other.into()),
+        })?;
         let modulus =
             equivalent_modulus(e1, nu1, e2, nu2).map_err(|e| SweepError::Lubrication(e.into()))?;
         let field = AsperityField::new(surface, modulus, area)
             .map_err(|e| SweepError::Lubrication(e.into()))?;
-        let contact = LubricatedContact::new(
-            field,
-            radius_m,
-            length_m,
-            medium,
-            speed_kmh * KMH_TO_M_PER_S,
-        )?;
+        let contact = LubricatedContact::new(field, radius_m, length_m, medium, speed_m_per_s)?;
         let system = SystemParams {
             mass_kg: v.wheel_mass_kg,
             gravity_m_per_s2: v.gravity_m_per_s2,
@@ -434,8 +463,29 @@ fn characteristic_settings(s: &Scenario) -> Result<CharacteristicSettings, Sweep
             format!("the damping-index range [{n_min}, {n_max}] is empty or inverted"),
         ));
     }
+    let min_r2 = checked(
+        finite,
+        "characteristic.fit_min_r_squared",
+        c.fit_min_r_squared,
+    )?;
+    if min_r2 > 1.0 {
+        return Err(invalid(
+            "characteristic.fit_min_r_squared",
+            min_r2,
+            "R² is at most 1",
+        ));
+    }
+    let max_rel = checked(
+        positive,
+        "characteristic.fit_max_relative_error",
+        c.fit_max_relative_error,
+    )?;
     let defaults = CharacteristicSettings::default();
     Ok(CharacteristicSettings {
+        gate: wheelrail_fitting::QualityGate {
+            min_r_squared: min_r2,
+            max_relative_error: max_rel,
+        },
         z0_rule: c.z0,
         window_low_factor: low,
         window_high_factor: high,

@@ -48,6 +48,25 @@ pub struct LoadShareReport {
     pub share: LoadShare,
 }
 
+/// `value` must be finite: a non-finite output is an error naming the step and the scenario.
+pub(crate) fn finite_output(
+    step: &'static str,
+    quantity: &'static str,
+    value: f64,
+    problem: &Problem,
+) -> Result<(), SweepError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(SweepError::NonFinite {
+            step,
+            quantity,
+            value,
+            context: problem.scenario.label(),
+        })
+    }
+}
+
 /// Solves the load sharing at the problem's load (`operation.load_kn`, default W_s).
 ///
 /// # Errors
@@ -62,14 +81,7 @@ pub fn load_share(problem: &Problem) -> Result<LoadShareReport, SweepError> {
         ("residual", share.residual),
         ("fluid_load_ratio", share.fluid_load_ratio),
     ] {
-        if !value.is_finite() {
-            return Err(SweepError::NonFinite {
-                step: "the load-sharing solve",
-                quantity,
-                value,
-                context: problem.scenario.label(),
-            });
-        }
+        finite_output("the load-sharing solve", quantity, value, problem)?;
     }
     Ok(LoadShareReport {
         scenario: ScenarioSummary::of(&problem.scenario),
@@ -176,6 +188,23 @@ pub fn curve(problem: &Problem) -> Result<CurveReport, SweepError> {
         &problem.system,
         problem.excitation_ratio,
     )?;
+    let eq = &equilibrium;
+    for (quantity, value) in [
+        ("k", fit.k.value),
+        ("alpha", fit.alpha.value),
+        ("static_deflection_m", eq.static_deflection_m),
+        ("natural_frequency_rad_s", eq.natural_frequency_rad_s),
+        ("beta_n", eq.beta_n),
+        ("force_amplitude", eq.force_amplitude),
+        ("force_per_excitation_ratio", eq.force_per_excitation_ratio),
+    ] {
+        finite_output(
+            "the characteristic and its static equilibrium",
+            quantity,
+            value,
+            problem,
+        )?;
+    }
     Ok(CurveReport {
         scenario: ScenarioSummary::of(&problem.scenario),
         characteristic,
@@ -198,7 +227,7 @@ impl CurveReport {
             &problem.contact,
             &problem.system,
             model,
-            &problem.characteristic.damping_fit,
+            &problem.characteristic,
         )?;
         let (zeta1, zeta2) = match &curve.law {
             Ok(law) => {

@@ -36,6 +36,7 @@ impl OscillatorSpec {
     /// # Errors
     /// [`SweepError::Dynamics`] for invalid parameters (the error names the parameter).
     pub fn model(&self, kind: ModelKind) -> Result<PowerLawModel, SweepError> {
+        check_alpha(self.alpha)?;
         let params = PowerLawParams::new(
             self.alpha,
             self.damping_index,
@@ -96,6 +97,22 @@ impl OscillatorSpec {
     }
 }
 
+/// The largest stiffness index the dynamics accept: the paper's α lie in 2–8, and beyond this
+/// the Taylor coefficients and Eq. 36 overflow.
+pub const ALPHA_MAX: f64 = 50.0;
+
+fn check_alpha(alpha: f64) -> Result<(), SweepError> {
+    if alpha.is_finite() && alpha > ALPHA_MAX {
+        return Err(wheelrail_dynamics::DynamicsError::InvalidInput {
+            field: "alpha",
+            value: alpha,
+            reason: "must be at most 50 (the paper's α lie in 2–8)",
+        }
+        .into());
+    }
+    Ok(())
+}
+
 /// A peak of a sweep.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Peak {
@@ -146,6 +163,11 @@ pub fn frequency_response(
 ) -> Result<FrcReport, SweepError> {
     let model = oscillator.model(plan.model)?;
     let sweep = wheelrail_dynamics::sweep(&model, oscillator.force, &plan.sweep)?;
+    if sweep.up.iter().chain(&sweep.down).all(|p| p.s1.is_none()) {
+        return Err(SweepError::NoSteadyState {
+            force: oscillator.force,
+        });
+    }
     Ok(FrcReport {
         source,
         model: plan.model,
@@ -199,6 +221,7 @@ pub fn backbone(
     beta_n: f64,
     plan: &DynamicsPlan,
 ) -> Result<BackboneReport, SweepError> {
+    check_alpha(alpha)?;
     Ok(BackboneReport {
         alpha,
         beta_n,
@@ -216,6 +239,7 @@ pub fn backbone_symmetric(
     beta_n: f64,
     plan: &DynamicsPlan,
 ) -> Result<BackboneReport, SweepError> {
+    check_alpha(alpha)?;
     let mut points = backbone_points(alpha, beta_n, -plan.z0_max, plan.backbone_points)?;
     points.reverse();
     points.pop(); // Z0 = 0 comes again from the right half

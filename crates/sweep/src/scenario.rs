@@ -278,6 +278,11 @@ pub struct CharacteristicSpec {
     pub damping_n_min: f64,
     /// Upper bound of the damping index n searched by the fit.
     pub damping_n_max: f64,
+    /// The smallest R² a fitted law must reach to be used (a law below it is "no law follows
+    /// this curve" and feeds no dynamics).
+    pub fit_min_r_squared: f64,
+    /// The largest relative error a fitted law may make at any curve point.
+    pub fit_max_relative_error: f64,
     /// When the `paper` damping leaves the contact overdamped (or has no law), run the dynamics
     /// with `solid-only` damping instead, and say so in the results.
     pub solid_only_if_overdamped: bool,
@@ -294,6 +299,8 @@ impl Default for CharacteristicSpec {
             damping: DampingModel::Paper,
             damping_n_min: d.damping_fit.n_min,
             damping_n_max: d.damping_fit.n_max,
+            fit_min_r_squared: d.gate.min_r_squared,
+            fit_max_relative_error: d.gate.max_relative_error,
             solid_only_if_overdamped: true,
         }
     }
@@ -540,10 +547,10 @@ impl Scenario {
     pub fn label(&self) -> String {
         format!(
             "sigma {} um, {} km/h, {}, F_n {}",
-            self.surface.sigma_um,
-            self.operation.speed_kmh,
+            compact(self.surface.sigma_um),
+            compact(self.operation.speed_kmh),
             self.operation.medium.label(),
-            self.excitation.excitation_ratio
+            compact(self.excitation.excitation_ratio)
         )
     }
 
@@ -563,6 +570,17 @@ impl Scenario {
         self.operation
             .load_kn
             .map_or_else(|| self.static_load_n(), |kn| kn * KN_TO_N)
+    }
+}
+
+/// A number as written by hand where it is ordinary (`0.4`, `200`), in scientific form where
+/// plain decimals would run long (`1e-320`).
+fn compact(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || !x.is_finite() || (1e-3..1e6).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
     }
 }
 

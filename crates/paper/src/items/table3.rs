@@ -96,10 +96,21 @@ struct Row {
 }
 
 fn paper_model_text(c: &TableCase) -> String {
+    use wheelrail_fitting::FitError;
     match &c.paper_damping {
         Ok(d) => match &d.curve.law {
             Ok(l) => format!("c = {:.3e}, n = {:.3}, b = {:.3e}", l.c, l.n, l.b),
-            Err(_) => "not fitted (minimum on a bound of n)".to_owned(),
+            Err(FitError::MinimumAtBound { bound, .. }) => {
+                format!("no law (n on the search bound {bound})")
+            }
+            Err(FitError::PoorFit {
+                r_squared,
+                max_relative_error,
+                ..
+            }) => {
+                format!("no law (R² = {r_squared:.3}, max relative error {max_relative_error:.2})")
+            }
+            Err(e) => format!("no law ({e})"),
         },
         Err(e) => format!("not evaluated ({e})"),
     }
