@@ -5,6 +5,9 @@
 //!   paper into DIR (default `out/`, a results folder with a manifest), with the comparison
 //!   report; the full run also rewrites `docs/reproduction.md`, which a workspace test compares
 //!   with a fresh computation.
+//! * `cargo xtask ehl-table`: regenerates the EHL film's dynamic-stiffness table that the `ehl`
+//!   damping model interpolates (`crates/ehl/data/approach_table.json`, with its grid, solver
+//!   settings and crate version); a test of the ehl crate regenerates entries and compares.
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -35,11 +38,14 @@ enum Task {
         #[arg(long)]
         quick: bool,
     },
+    /// Regenerate crates/ehl/data/approach_table.json (the EHL dynamic-stiffness table).
+    EhlTable,
 }
 
 fn main() -> ExitCode {
     let result = match Cli::parse().command {
         Task::Reproduce { out, quick } => reproduce_into(&out, quick),
+        Task::EhlTable => ehl_table(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -131,6 +137,37 @@ fn reproduce_into(out: &Path, quick: bool) -> Result<()> {
         } else {
             "docs/reproduction.md".to_owned()
         }
+    );
+    Ok(())
+}
+
+/// Progress of the table generation on stderr.
+struct TableProgress(Instant);
+
+impl wheelrail_ehl::TableObserver for TableProgress {
+    fn point_done(&mut self, done: usize, total: usize, m: f64, l: f64) {
+        eprintln!(
+            "{done:4}/{total} M = {m:7.3}, L = {l:5.2}  ({:.1} s)",
+            self.0.elapsed().as_secs_f64()
+        );
+    }
+}
+
+fn ehl_table() -> Result<()> {
+    let start = Instant::now();
+    let table = wheelrail_ehl::generate_table_with(
+        &wheelrail_ehl::TableGrid::default(),
+        &wheelrail_ehl::TableSettings::default(),
+        &mut TableProgress(start),
+    )?;
+    let path = root().join("crates/ehl/data/approach_table.json");
+    fs::write(&path, table.to_json()? + "\n")
+        .with_context(|| format!("writing {}", path.display()))?;
+    eprintln!(
+        "wrote {} ({} points, {:.1} s)",
+        path.display(),
+        table.approach_storage.len(),
+        start.elapsed().as_secs_f64()
     );
     Ok(())
 }

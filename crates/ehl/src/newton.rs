@@ -1,0 +1,291 @@
+//! Semi-smooth Newton on the discrete Reynolds system with the complementarity P ≥ 0.
+//!
+//! The cavitation condition is the complementarity P_i ≥ 0, −r_i ≥ 0, P_i r_i = 0, written as
+//! φ_i = min(c P_i, −r_i/σ) = 0 with σ the flux scale of the problem and c large; each iteration uses the
+//! generalised Jacobian of φ (row P_i = 0 where c P_i < −r_i/σ, the Reynolds row elsewhere), a
+//! backtracking line search on |φ|² and a projection onto P ≥ 0.
+
+use serde::{Deserialize, Serialize};
+
+use crate::linalg::DenseLu;
+use crate::system::{Fields, Squeeze, System};
+
+/// Settings of one Newton solve.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct NewtonSettings {
+    /// Converged when max |φ_i| (the Reynolds rows as a fraction of the flux scale σ; or its
+    /// round-off floor 100 ε_mach max(ρ̄H)/σ, if larger) and the relative load residual are at
+    /// most this, and the last step changed P by at most `100 × tolerance` (max norm).
+    pub tolerance: f64,
+    /// Iteration cap of one solve.
+    pub max_iterations: u32,
+    /// Smallest line-search factor before a step is taken undamped-regardless.
+    pub min_damping: f64,
+}
+
+impl Default for NewtonSettings {
+    fn default() -> Self {
+        Self {
+            tolerance: 1e-10,
+            max_iterations: 40,
+            min_damping: 1.0 / 256.0,
+        }
+    }
+}
+
+/// What closes the system besides the Reynolds rows.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Closure {
+    /// H00 is an unknown and ∫P dX = target.
+    Load { target: f64 },
+    /// H00 is given.
+    FixedH00,
+}
+
+/// The discrete unknowns: nodal pressures (ends included, both 0), H00 and the cavitated set.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct State {
+    pub(crate) p: Vec<f64>,
+    pub(crate) h00: f64,
+    pub(crate) cav: Vec<bool>,
+}
+
+/// Iterations and residuals of a Newton solve.
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize)]
+pub struct NewtonReport {
+    /// Jacobian factorisations.
+    pub iterations: u32,
+    /// max |φ_i|: the Reynolds rows over the flux scale σ (cavitated rows: P_i).
+    pub reynolds_residual: f64,
+    /// |ΔX Σ P − F|/F (0 when H00 is imposed).
+    pub load_residual: f64,
+    /// max |ΔP_i| of the last step.
+    pub step: f64,
+}
+
+/// Buffers of the Newton solver for one grid.
+pub(crate) struct Workspace {
+    pub(crate) lu: DenseLu,
+    pub(crate) fields: Fields,
+    trial: Fields,
+    trial_p: Vec<f64>,
+    delta: Vec<f64>,
+}
+
+impl Workspace {
+    pub(crate) fn new(nodes: usize) -> Self {
+        Self {
+            lu: DenseLu::new(nodes - 1),
+            fields: Fields::new(nodes),
+            trial: Fields::new(nodes),
+            trial_p: vec![0.0; nodes],
+            delta: vec![0.0; nodes - 1],
+        }
+    }
+}
+
+/// The flux scale σ: c_e H_min plus the flux the squeeze term carries over the domain.
+fn flux_scale(sys: &System, f: &Fields, squeeze: Option<Squeeze<'_>>) -> f64 {
+    let n = sys.nodes();
+    let mut s = sys.entrainment * f.min_film().abs();
+    if let Some(q) = squeeze {
+        let len = sys.grid.outlet() - sys.grid.x0;
+        let mut smax = 0.0_f64;
+        for i in 1..n - 1 {
+            smax = smax.max((q.coef * f.g[i + 1] + q.history[i]).abs());
+        }
+        s += len * smax;
+    }
+    s.max(1e-300)
+}
+
+/// The round-off floor of max |φ|: the Couette differences of g = ρ̄H cancel to about
+/// ε_mach · max g, which at high M (σ ≪ max g) is far above any relative tolerance.
+fn roundoff_floor(f: &Fields, sigma: f64) -> f64 {
+    let gmax = f.g.iter().fold(0.0_f64, |a, &b| a.max(b.abs()));
+    ROUNDOFF_FACTOR * f64::EPSILON * gmax / sigma
+}
+
+/// Relative pressure (to max P) below which a node counts as unpressurised.
+const PRESSURE_FLOOR: f64 = 1e-14;
+
+/// Safety factor on the round-off floor (the rows sum a few dozen terms of size max g).
+const ROUNDOFF_FACTOR: f64 = 100.0;
+
+/// max |φ|, the load residual and the merit |φ|² + load² at an evaluated state; updates the
+/// cavitated set to the NCP's choice when `update` is set.
+fn measure(
+    sys: &System,
+    p: &[f64],
+    f: &Fields,
+    sigma: f64,
+    closure: Closure,
+    cav: &mut [bool],
+    update: bool,
+) -> (f64, f64, f64) {
+    let n = sys.nodes();
+    let mut worst = 0.0_f64;
+    let mut merit = 0.0;
+    // pressures below this count as zero for the cavitation switch (a node left at 1e-28 by
+    // the last step otherwise makes the active set cycle between two states)
+    let floor = PRESSURE_FLOOR * p.iter().fold(0.0_f64, |a, &b| a.max(b));
+    for i in 1..n - 1 {
+        let rs = -f.res[i - 1] / sigma;
+        let cp = if p[i] > floor { f64::INFINITY } else { 0.0 };
+        if update {
+            cav[i] = cp < rs;
+        }
+        let phi = cp.min(rs);
+        worst = worst.max(phi.abs());
+        merit += phi * phi;
+    }
+    let load = match closure {
+        Closure::Load { target } => (sys.load_integral(p) - target) / target,
+        Closure::FixedH00 => 0.0,
+    };
+    (worst, load.abs(), merit + load * load)
+}
+
+/// Solves the system from `state` (updated in place, also on failure). `Err` carries the report
+/// of the failed run.
+pub(crate) fn solve(
+    sys: &System,
+    state: &mut State,
+    closure: Closure,
+    squeeze: Option<Squeeze<'_>>,
+    settings: &NewtonSettings,
+    ws: &mut Workspace,
+) -> Result<NewtonReport, NewtonReport> {
+    let n = sys.nodes();
+    let m = n - 2;
+    let with_h00 = matches!(closure, Closure::Load { .. });
+    let dim = if with_h00 { m + 1 } else { m };
+    let sq_coef = squeeze.map_or(0.0, |q| q.coef);
+    let mut report = NewtonReport {
+        step: f64::INFINITY,
+        ..NewtonReport::default()
+    };
+    sys.evaluate(&state.p, state.h00, squeeze, &mut ws.fields);
+    if !ws.fields.min_film().is_finite() || ws.fields.min_film() <= 0.0 {
+        report.reynolds_residual = f64::INFINITY;
+        return Err(report);
+    }
+    let mut sigma = flux_scale(sys, &ws.fields, squeeze);
+    let (mut worst, mut load_res, mut merit) = measure(
+        sys,
+        &state.p,
+        &ws.fields,
+        sigma,
+        closure,
+        &mut state.cav,
+        true,
+    );
+    report.reynolds_residual = worst;
+    report.load_residual = load_res;
+    let mut floor = roundoff_floor(&ws.fields, sigma);
+    for _ in 0..settings.max_iterations {
+        if worst <= settings.tolerance.max(floor)
+            && load_res <= settings.tolerance
+            && report.step <= 100.0 * settings.tolerance
+        {
+            return Ok(report);
+        }
+        report.iterations += 1;
+        let load_w = match closure {
+            Closure::Load { target } => Some(sys.grid.dx / target),
+            Closure::FixedH00 => None,
+        };
+        sys.jacobian(
+            &state.p,
+            &ws.fields,
+            sq_coef,
+            &state.cav,
+            load_w,
+            ws.lu.matrix(dim),
+        );
+        if ws.lu.factor().is_err() {
+            return Err(report);
+        }
+        for i in 1..n - 1 {
+            ws.delta[i - 1] = if state.cav[i] {
+                -state.p[i]
+            } else {
+                -ws.fields.res[i - 1]
+            };
+        }
+        if let Closure::Load { target } = closure {
+            ws.delta[m] = -(sys.load_integral(&state.p) - target) / target;
+        }
+        ws.lu.solve(&mut ws.delta[..dim]);
+        if ws.delta[..dim].iter().any(|d| !d.is_finite()) {
+            return Err(report);
+        }
+        let mut theta = 1.0;
+        loop {
+            ws.trial_p[0] = 0.0;
+            ws.trial_p[n - 1] = 0.0;
+            for i in 1..n - 1 {
+                ws.trial_p[i] = (state.p[i] + theta * ws.delta[i - 1]).max(0.0);
+            }
+            let h00 = if with_h00 {
+                state.h00 + theta * ws.delta[m]
+            } else {
+                state.h00
+            };
+            sys.evaluate(&ws.trial_p, h00, squeeze, &mut ws.trial);
+            let hmin = ws.trial.min_film();
+            let ok = hmin.is_finite() && hmin > 0.0;
+            let mut trial_merit = f64::INFINITY;
+            if ok {
+                let s = flux_scale(sys, &ws.trial, squeeze);
+                let (_, _, tm) = measure(
+                    sys,
+                    &ws.trial_p,
+                    &ws.trial,
+                    s,
+                    closure,
+                    &mut state.cav,
+                    false,
+                );
+                trial_merit = tm;
+            }
+            if ok
+                && trial_merit.is_finite()
+                && (trial_merit <= (1.0 - 1e-4 * theta) * merit || theta <= settings.min_damping)
+            {
+                report.step = (1..n - 1)
+                    .map(|i| (ws.trial_p[i] - state.p[i]).abs())
+                    .fold(0.0, f64::max);
+                state.p.copy_from_slice(&ws.trial_p);
+                state.h00 = h00;
+                std::mem::swap(&mut ws.fields, &mut ws.trial);
+                break;
+            }
+            theta *= 0.5;
+            if theta < settings.min_damping * 0.5 {
+                // no admissible step (the film closes for every damping): give up
+                return Err(report);
+            }
+        }
+        sigma = flux_scale(sys, &ws.fields, squeeze);
+        (worst, load_res, merit) = measure(
+            sys,
+            &state.p,
+            &ws.fields,
+            sigma,
+            closure,
+            &mut state.cav,
+            true,
+        );
+        report.reynolds_residual = worst;
+        report.load_residual = load_res;
+        floor = roundoff_floor(&ws.fields, sigma);
+    }
+    if worst <= settings.tolerance.max(floor)
+        && load_res <= settings.tolerance
+        && report.step <= 100.0 * settings.tolerance
+    {
+        return Ok(report);
+    }
+    Err(report)
+}
