@@ -42,7 +42,8 @@ pub enum PlotError {
         /// Why it is rejected.
         reason: &'static str,
     },
-    /// The grid has no cell, or fewer cells than there are panels, or cells too small to draw in.
+    /// The grid has no cell, or fewer cells than there are panels, or cells smaller than
+    /// [`MIN_CELL_PX`](crate::MIN_CELL_PX) (the figure title never makes them so: it yields).
     #[error("layout {rows} × {cols} for {panels} panel(s): {reason}")]
     InvalidLayout {
         /// Grid rows.
@@ -54,8 +55,11 @@ pub enum PlotError {
         /// Why it is rejected.
         reason: &'static str,
     },
-    /// A panel's title, notes, tick labels and margins leave too little room for its plot
-    /// (shorten the notes, or enlarge the figure).
+    /// A panel's tick labels and margins alone leave too little room for its plot. Text never
+    /// causes it: titles and notes shrink or are cut to their room, and a legend that does not
+    /// fit beside the plot goes inside it (see the crate page, "Text that does not fit"). With
+    /// cells of at least [`MIN_CELL_PX`](crate::MIN_CELL_PX) it is not expected at all; it is
+    /// kept so that a layout defect is an error, not a garbled figure.
     #[error("panel {panel}: {reason} ({used_px:.0} of {available_px:.0} px used)")]
     PanelTooCrowded {
         /// Panel index (row-major, from 0).
@@ -130,13 +134,15 @@ pub enum PlotError {
     },
 }
 
-/// What was drawn, and which data were left out and why.
+/// What was drawn, and which data and text were left out and why.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RenderReport {
     /// Image width in pixels.
     pub width_px: u32,
     /// Image height in pixels.
     pub height_px: u32,
+    /// How the figure title was fitted above the grid.
+    pub title: TextFit,
     /// One entry per panel, in order.
     pub panels: Vec<PanelReport>,
     /// Points that were not drawn, grouped by panel, item and reason. Empty when all data were
@@ -150,9 +156,70 @@ impl RenderReport {
         self.skipped.iter().map(|s| s.count).sum()
     }
 
-    /// One human-readable line per [`SkippedPoints`] entry, for a CLI to print.
+    /// Whether every title and note was drawn whole at its normal size, and every legend where
+    /// it was asked for.
+    pub fn text_as_given(&self) -> bool {
+        self.title.as_given()
+            && self
+                .panels
+                .iter()
+                .all(|p| p.title.as_given() && p.notes.as_given() && !p.legend_moved_inside)
+    }
+
+    /// Human-readable lines for a CLI to print: one per [`SkippedPoints`] entry, then one per
+    /// title or set of notes that was shrunk or cut and per legend moved inside its plot.
     pub fn warnings(&self) -> Vec<String> {
-        self.skipped.iter().map(ToString::to_string).collect()
+        let mut lines: Vec<String> = self.skipped.iter().map(ToString::to_string).collect();
+        if !self.title.as_given() {
+            lines.push(format!("figure title: {}", self.title.describe("line")));
+        }
+        for (i, p) in self.panels.iter().enumerate() {
+            if !p.title.as_given() {
+                lines.push(format!("panel {i}, title: {}", p.title.describe("line")));
+            }
+            if !p.notes.as_given() {
+                lines.push(format!("panel {i}, notes: {}", p.notes.describe("note")));
+            }
+            if p.legend_moved_inside {
+                lines.push(format!(
+                    "panel {i}, legend: too wide to go beside the plot, drawn inside it ({:?})",
+                    p.legend
+                ));
+            }
+        }
+        lines
+    }
+}
+
+/// How a block of text (the figure title, a panel title, or a panel's notes) was fitted into
+/// the room it has: the rule is on the crate page, "Text that does not fit".
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct TextFit {
+    /// The font size used, in percent of the normal size: 100 when the text fitted as given,
+    /// down to [`MIN_TEXT_PERCENT`](crate::MIN_TEXT_PERCENT).
+    pub size_percent: u32,
+    /// Lines drawn, after wrapping (for notes, including the closing "… N more notes" line).
+    pub lines_drawn: usize,
+    /// What was left out: for a title, the wrapped lines cut (the last line drawn then ends in
+    /// "…"); for notes, the notes that the closing "… N more notes (see the data)" line stands
+    /// for. 0 when nothing was left out.
+    pub omitted: usize,
+}
+
+impl TextFit {
+    /// Whether the text was drawn whole at its normal size.
+    pub fn as_given(&self) -> bool {
+        self.size_percent == 100 && self.omitted == 0
+    }
+
+    /// "drawn at 65 % of its font size, 31 notes left out", with `unit` naming what is counted.
+    fn describe(&self, unit: &str) -> String {
+        let mut text = format!("drawn at {} % of its font size", self.size_percent);
+        if self.omitted > 0 {
+            let s = if self.omitted == 1 { "" } else { "s" };
+            text.push_str(&format!(", {} {unit}{s} left out", self.omitted));
+        }
+        text
     }
 }
 
@@ -167,6 +234,13 @@ pub struct PanelReport {
     pub points_drawn: usize,
     /// Where the legend went (`Hidden` when there was nothing to list or it was hidden).
     pub legend: LegendPosition,
+    /// The legend was asked for [`LegendPosition::OutsideRight`] but would have left the plot
+    /// narrower than [`MIN_PLOT_PX`](crate::MIN_PLOT_PX), so it went inside (as `Auto` does).
+    pub legend_moved_inside: bool,
+    /// How the panel title was fitted.
+    pub title: TextFit,
+    /// How the notes were fitted.
+    pub notes: TextFit,
 }
 
 /// A group of points that were not drawn.

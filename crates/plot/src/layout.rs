@@ -6,10 +6,13 @@ use plotters::prelude::{ChartBuilder, DrawingArea, DrawingBackend, Rectangle};
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{Color, FontDesc, FontFamily, FontStyle, RGBColor, TextStyle};
 
-use crate::error::{PanelReport, PlotError, RenderReport};
+use crate::error::{PanelReport, PlotError, RenderReport, TextFit};
 use crate::geometry::{Px, SymbolStyle, TickedAxis, draw_line, draw_symbol, round_px};
 use crate::model::{Figure, LegendPosition, Panel, Shape, Stroke};
 use crate::render::{MIN_CELL_PX, MIN_PLOT_PX, PreparedPanel, drawing_error, prepare_panel};
+use crate::text::{
+    Block, MAX_HEADER_FRACTION, MAX_TITLE_FRACTION, Room, fit_notes, fit_title, stack, text_size,
+};
 use crate::ticks::Ticks;
 
 /// Sizes, in pixels, derived from the panel cell size: everything scales with it.
@@ -66,47 +69,6 @@ pub(crate) fn font(size: f64) -> TextStyle<'static> {
     .color(&TEXT)
 }
 
-pub(crate) fn text_size<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    text: &str,
-    style: &TextStyle,
-) -> Result<(f64, f64), PlotError> {
-    if text.is_empty() {
-        return Ok((0.0, 0.0));
-    }
-    let (w, h) = area
-        .estimate_text_size(text, style)
-        .map_err(drawing_error)?;
-    Ok((f64::from(w), f64::from(h)))
-}
-
-/// Greedy word wrap of `text` to `max_w` pixels (a single over-long word stays on its own line).
-pub(crate) fn wrap<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    text: &str,
-    style: &TextStyle,
-    max_w: f64,
-) -> Result<Vec<String>, PlotError> {
-    let mut lines = Vec::new();
-    let mut line = String::new();
-    for word in text.split_whitespace() {
-        let candidate = if line.is_empty() {
-            word.to_string()
-        } else {
-            format!("{line} {word}")
-        };
-        if !line.is_empty() && text_size(area, &candidate, style)?.0 > max_w {
-            lines.push(std::mem::replace(&mut line, word.to_string()));
-        } else {
-            line = candidate;
-        }
-    }
-    if !line.is_empty() {
-        lines.push(line);
-    }
-    Ok(lines)
-}
-
 pub(crate) fn draw_figure<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     figure: &Figure,
@@ -120,32 +82,44 @@ where
     let cell_w0 = f64::from(w) / cols as f64;
     let title_probe = Metrics::for_cell(cell_w0, f64::from(h) / rows as f64);
 
-    // Figure title.
+    // Figure title: wrapped to the figure width, shrunk or cut to its share of the height (see
+    // `fit_title`), never leaving grid cells below MIN_CELL_PX (`validate` made the whole height
+    // at least `rows` × MIN_CELL_PX.1).
+    let (fw, fh) = (f64::from(w), f64::from(h));
+    let room_px = (MAX_TITLE_FRACTION * fh).min(fh - rows as f64 * f64::from(MIN_CELL_PX.1));
+    let pad = title_probe.pad;
+    // Measured from y = 0, where the block's end is the top of the grid; drawn from just below.
+    let fits = |end: f64| end <= room_px;
+    let title = fit_title(
+        root,
+        &figure.title,
+        &Room {
+            style: &font,
+            size: title_probe.figure_title,
+            max_w: fw - 2.0 * pad,
+            max_w_as_given: fw,
+            start: 0.0,
+            gap: 0.35 * pad,
+            tail: 1.6 * pad,
+            fits: &fits,
+        },
+    )?;
     let mut top = 0.0;
-    if !figure.title.is_empty() {
-        let style = font(title_probe.figure_title);
-        let (_, th) = text_size(root, &figure.title, &style)?;
-        root.draw_text(
-            &figure.title,
-            &style.pos(Pos::new(HPos::Center, VPos::Top)),
-            (
-                (f64::from(w) / 2.0).round() as i32,
-                (0.6 * title_probe.pad + 0.2 * th).round() as i32,
-            ),
-        )
-        .map_err(drawing_error)?;
-        top = th + 1.6 * title_probe.pad;
+    if let Some(first) = title.lines.first() {
+        let style = title.style.pos(Pos::new(HPos::Center, VPos::Top));
+        let (tops, _) = stack(0.6 * pad + 0.2 * first.h, &title.lines, title.gap, 0.0);
+        for (line, y) in title.lines.iter().zip(tops) {
+            root.draw_text(
+                &line.text,
+                &style,
+                ((fw / 2.0).round() as i32, y.round() as i32),
+            )
+            .map_err(drawing_error)?;
+        }
+        top = title.stack().1;
     }
-    let cell_w = f64::from(w) / cols as f64;
-    let cell_h = (f64::from(h) - top) / rows as f64;
-    if cell_h < f64::from(MIN_CELL_PX.1) {
-        return Err(PlotError::InvalidLayout {
-            rows,
-            cols,
-            panels: figure.panels.len(),
-            reason: "grid cells below the title are smaller than MIN_CELL_PX",
-        });
-    }
+    let cell_w = fw / cols as f64;
+    let cell_h = (fh - top) / rows as f64;
     let metrics = Metrics::for_cell(cell_w, cell_h);
 
     let mut skipped = Vec::new();
@@ -159,17 +133,21 @@ where
             w: cell_w,
             h: cell_h,
         };
-        let legend = draw_panel(root, panel, &prepared, cell, &metrics, index)?;
+        let drawn = draw_panel(root, panel, &prepared, cell, &metrics, index)?;
         panels.push(PanelReport {
             x_range: (prepared.x.low, prepared.x.high),
             y_range: (prepared.y.low, prepared.y.high),
             points_drawn: prepared.points_drawn,
-            legend,
+            legend: drawn.legend,
+            legend_moved_inside: drawn.legend_moved_inside,
+            title: drawn.title,
+            notes: drawn.notes,
         });
     }
     Ok(RenderReport {
         width_px: w,
         height_px: h,
+        title: title.fit,
         panels,
         skipped,
     })
@@ -200,7 +178,7 @@ pub(crate) fn draw_panel<DB: DrawingBackend>(
     cell: CellRect,
     m: &Metrics,
     index: usize,
-) -> Result<LegendPosition, PlotError>
+) -> Result<DrawnPanel, PlotError>
 where
     DB::ErrorType: 'static,
 {
@@ -213,52 +191,7 @@ where
         reason,
     };
 
-    // Header: panel title and wrapped notes.
-    let title_style = font(m.panel_title);
-    let note_style = font(m.note).color(&NOTE_TEXT);
-    let mut y = cell.y0 + 1.2 * m.pad;
-    let cx = (cell.x0 + cell.w / 2.0).round() as i32;
-    if !panel.title.is_empty() {
-        let (_, th) = text_size(root, &panel.title, &title_style)?;
-        root.draw_text(
-            &panel.title,
-            &title_style.pos(Pos::new(HPos::Center, VPos::Top)),
-            (cx, y.round() as i32),
-        )
-        .map_err(drawing_error)?;
-        y += th + 0.5 * m.pad;
-    }
-    for note in &panel.notes {
-        for line in wrap(root, note, &note_style, cell.w - 4.0 * m.pad)? {
-            let (_, nh) = text_size(root, &line, &note_style)?;
-            root.draw_text(
-                &line,
-                &note_style.pos(Pos::new(HPos::Center, VPos::Top)),
-                (cx, y.round() as i32),
-            )
-            .map_err(drawing_error)?;
-            y += nh + 0.35 * m.pad;
-        }
-    }
-    let header = y - cell.y0;
-    if header > 0.45 * cell.h {
-        return Err(crowded(
-            header,
-            cell.h,
-            "the panel title and notes take more than 45 % of the panel height",
-        ));
-    }
-
-    // The legend entries; a legend outside the plot takes its width from the plot.
-    let entries = legend_entries(prepared);
-    let show_legend = !entries.is_empty() && panel.legend != LegendPosition::Hidden;
-    let outside_w = if show_legend && panel.legend == LegendPosition::OutsideRight {
-        legend_box(root, &entries, m)?.0 + 0.5 * m.pad
-    } else {
-        0.0
-    };
-
-    // Label areas, from the tick labels they will hold.
+    // Label areas, measured first (nothing is drawn yet): the room they leave bounds the header.
     let tick_style = font(m.tick);
     let axis_style = font(m.axis_label);
     let (_, tick_h) = text_size(root, "0", &tick_style)?;
@@ -266,6 +199,59 @@ where
     let label_dist = f64::from(2 * m.tick_len);
     let x_area = label_dist + tick_h + 0.6 * m.pad + axis_h;
     let top_margin = (0.5 * m.pad).max(0.7 * tick_h);
+
+    // Header: the panel title, then the notes, each wrapped, shrunk or cut to fit its room (the
+    // title at most half of the header, see `fit_title` and `fit_notes`).
+    let header_px = (MAX_HEADER_FRACTION * cell.h)
+        .min(cell.h - 0.8 * m.pad - top_margin - x_area - MIN_PLOT_PX.1);
+    let cx = (cell.x0 + cell.w / 2.0).round() as i32;
+    let title_fits = |end: f64| end - cell.y0 <= 0.5 * header_px;
+    let title = fit_title(
+        root,
+        &panel.title,
+        &Room {
+            style: &font,
+            size: m.panel_title,
+            max_w: cell.w - 2.0 * m.pad,
+            max_w_as_given: cell.w,
+            start: cell.y0 + 1.2 * m.pad,
+            gap: 0.35 * m.pad,
+            tail: 0.5 * m.pad,
+            fits: &title_fits,
+        },
+    )?;
+    let y = draw_block(root, &title, cx)?;
+    let note_font = |size: f64| font(size).color(&NOTE_TEXT);
+    let notes_fit = |end: f64| end - cell.y0 <= header_px;
+    let notes = fit_notes(
+        root,
+        &panel.notes,
+        &Room {
+            style: &note_font,
+            size: m.note,
+            max_w: cell.w - 4.0 * m.pad,
+            max_w_as_given: cell.w - 4.0 * m.pad,
+            start: y,
+            gap: 0.35 * m.pad,
+            tail: 0.35 * m.pad,
+            fits: &notes_fit,
+        },
+    )?;
+    let y = draw_block(root, &notes, cx)?;
+    let header = y - cell.y0;
+
+    // The legend entries; a legend outside the plot takes its width from the plot, unless that
+    // leaves the plot narrower than MIN_PLOT_PX: then it goes inside (`Auto`).
+    let entries = legend_entries(prepared);
+    let show_legend = !entries.is_empty() && panel.legend != LegendPosition::Hidden;
+    let wants_outside = show_legend && panel.legend == LegendPosition::OutsideRight;
+    let outside_w = if wants_outside {
+        legend_box(root, &entries, m)?.0 + 0.5 * m.pad
+    } else {
+        0.0
+    };
+
+    // Tick labels, and the margins they need.
     let plot_h_est = cell.h - header - top_margin - x_area - m.pad;
     let y_target = (plot_h_est / (3.4 * m.tick)).floor().clamp(3.0, 10.0) as usize;
     let y_ticks = Ticks::new(&prepared.y, y_target);
@@ -274,16 +260,26 @@ where
         y_label_w = y_label_w.max(text_size(root, l, &tick_style)?.0);
     }
     let y_area = axis_h + 0.7 * m.pad + y_label_w + label_dist;
-    let plot_w_est = cell.w - 2.0 * m.pad - y_area - 2.0 * m.tick - outside_w;
-    let x_target = (plot_w_est / (6.0 * m.tick)).floor().clamp(3.0, 10.0) as usize;
-    let x_ticks = Ticks::new(&prepared.x, x_target);
-    let last_x_w = match x_ticks.major.last() {
-        Some((_, l)) => text_size(root, l, &tick_style)?.0,
-        None => 0.0,
-    };
-    let right_margin = m.pad.max(0.5 * last_x_w + 0.3 * m.pad);
     let left = cell.x0 + 1.0 * m.pad;
-    let right = cell.x0 + cell.w - right_margin - outside_w;
+    let x_layout = |outside_w: f64| -> Result<(Ticks, f64, f64), PlotError> {
+        let plot_w_est = cell.w - 2.0 * m.pad - y_area - 2.0 * m.tick - outside_w;
+        let x_target = (plot_w_est / (6.0 * m.tick)).floor().clamp(3.0, 10.0) as usize;
+        let x_ticks = Ticks::new(&prepared.x, x_target);
+        let last_x_w = match x_ticks.major.last() {
+            Some((_, l)) => text_size(root, l, &tick_style)?.0,
+            None => 0.0,
+        };
+        let right_margin = m.pad.max(0.5 * last_x_w + 0.3 * m.pad);
+        let right = cell.x0 + cell.w - right_margin - outside_w;
+        Ok((x_ticks, right_margin, right))
+    };
+    let (mut x_ticks, mut right_margin, mut right) = x_layout(outside_w)?;
+    let mut legend_position = panel.legend;
+    let legend_moved_inside = wants_outside && right - left - y_area < MIN_PLOT_PX.0;
+    if legend_moved_inside {
+        (x_ticks, right_margin, right) = x_layout(0.0)?;
+        legend_position = LegendPosition::Auto;
+    }
     let top = cell.y0 + header + top_margin;
     let bottom = cell.y0 + cell.h - 0.8 * m.pad;
     if right - left - y_area < MIN_PLOT_PX.0 {
@@ -297,7 +293,7 @@ where
         return Err(crowded(
             cell.h - (bottom - top - x_area),
             cell.h,
-            "title, notes, labels and margins leave a plot lower than MIN_PLOT_PX",
+            "tick labels and margins leave a plot lower than MIN_PLOT_PX",
         ));
     }
     let area = root.margin(
@@ -391,19 +387,49 @@ where
     .map_err(drawing_error)?;
 
     // Legend.
-    if !show_legend {
-        return Ok(LegendPosition::Hidden);
+    let legend = if show_legend {
+        let outside_x = f64::from(px.end) + right_margin;
+        draw_legend(
+            root,
+            &entries,
+            legend_position,
+            (px, py),
+            outside_x,
+            &occupied,
+            m,
+        )?
+    } else {
+        LegendPosition::Hidden
+    };
+    Ok(DrawnPanel {
+        legend,
+        legend_moved_inside,
+        title: title.fit,
+        notes: notes.fit,
+    })
+}
+
+/// What [`draw_panel`] did with the panel's legend and text.
+pub(crate) struct DrawnPanel {
+    pub(crate) legend: LegendPosition,
+    pub(crate) legend_moved_inside: bool,
+    pub(crate) title: TextFit,
+    pub(crate) notes: TextFit,
+}
+
+/// Draws a fitted text block centred on `cx`; returns where the block ends.
+fn draw_block<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    block: &Block,
+    cx: i32,
+) -> Result<f64, PlotError> {
+    let style = block.style.pos(Pos::new(HPos::Center, VPos::Top));
+    let (tops, end) = block.stack();
+    for (line, y) in block.lines.iter().zip(tops) {
+        root.draw_text(&line.text, &style, (cx, y.round() as i32))
+            .map_err(drawing_error)?;
     }
-    let outside_x = f64::from(px.end) + right_margin;
-    draw_legend(
-        root,
-        &entries,
-        panel.legend,
-        (px, py),
-        outside_x,
-        &occupied,
-        m,
-    )
+    Ok(end)
 }
 
 /// Pixel samples along a pixel polyline, every 3 px, for the legend placement score.

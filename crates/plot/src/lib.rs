@@ -76,8 +76,8 @@
 //!
 //! # Bad data
 //!
-//! Rendering never fails and never panics on data; it fails only on an invalid description (see
-//! [`PlotError`]). Instead:
+//! Rendering never fails and never panics on data, nor on the amount of text (see below); it
+//! fails only on an invalid description (see [`PlotError`]). Instead:
 //! - a point with a NaN or infinite coordinate, or a coordinate ≤ 0 on a [`Scale::Log10`] axis,
 //!   is skipped, breaks the line there (pass a NaN to break a line on purpose), and is counted
 //!   in [`RenderReport::skipped`]; [`RenderReport::warnings`] formats them for a CLI; so is a
@@ -89,6 +89,34 @@
 //!   range must be finite, increasing, at least that wide, and positive on a log axis
 //!   ([`PlotError::InvalidRange`]);
 //! - data outside an explicit range are clipped at the plot frame.
+//!
+//! # Text that does not fit
+//!
+//! Rendering never fails because of the amount of text either. Text that fits is drawn exactly
+//! as given, so figures whose text fits are unaffected by these rules; otherwise:
+//! - every title and note is wrapped at word boundaries to the width it has (a title narrower
+//!   than its figure or cell stays on one line as given; a word wider than a line by itself is
+//!   broken between characters);
+//! - the panel title and notes together take at most [`MAX_HEADER_FRACTION`] (45 %) of the panel
+//!   cell's height, and never so much that the plot is lower than [`MIN_PLOT_PX`]; the title
+//!   takes at most half of that, the notes the rest. The figure title takes at most
+//!   [`MAX_TITLE_FRACTION`] (20 %) of the figure height, and never so much that the grid cells
+//!   are lower than [`MIN_CELL_PX`];
+//! - a block that is too tall is drawn at the largest font size, in steps of
+//!   [`TEXT_PERCENT_STEP`] % down from 100 % to [`MIN_TEXT_PERCENT`] (65 %, still readable), at
+//!   which it fits;
+//! - if it does not fit even at the smallest size, a title keeps its first lines, the last one
+//!   ending in "…"; the notes keep the first whole notes that fit, in order, and one closing
+//!   line "… N more notes (see the data)" stands for the rest. What does not fit at all (not
+//!   even one title line, not even the closing line) is left out;
+//! - a legend asked for [`LegendPosition::OutsideRight`] that would leave the plot narrower than
+//!   [`MIN_PLOT_PX`] goes inside the plot, where [`LegendPosition::Auto`] would put it.
+//!
+//! [`RenderReport::title`] and each [`PanelReport`]'s `title`, `notes` ([`TextFit`]: the size
+//! used, the lines drawn, what was left out) and `legend_moved_inside` say what was done;
+//! [`RenderReport::text_as_given`] is `true` when nothing was, and [`RenderReport::warnings`]
+//! has one line per change, so that a caller can say so. Keep the full notes with the data the
+//! figure shows: the figure is a view of them, not their record.
 //!
 //! # Output
 //!
@@ -105,10 +133,11 @@ mod geometry;
 mod layout;
 mod model;
 mod render;
+mod text;
 mod ticks;
 
 pub use error::{
-    AxisId, PanelReport, PlotError, PlotItem, RenderReport, SkipReason, SkippedPoints,
+    AxisId, PanelReport, PlotError, PlotItem, RenderReport, SkipReason, SkippedPoints, TextFit,
 };
 pub use model::{
     Axis, Figure, Layout, LegendPosition, Marker, PALETTE, PANEL_HEIGHT_PX, PANEL_WIDTH_PX, Panel,
@@ -118,4 +147,5 @@ pub use render::{
     MAX_LINE_WIDTH_PX, MAX_SIZE_PX, MIN_CELL_PX, MIN_PLOT_PX, render_png, render_svg,
     render_svg_string,
 };
+pub use text::{MAX_HEADER_FRACTION, MAX_TITLE_FRACTION, MIN_TEXT_PERCENT, TEXT_PERCENT_STEP};
 pub use ticks::{AUTO_MARGIN_FRACTION, MAX_ABS_COORDINATE, MIN_RELATIVE_SPAN};

@@ -133,6 +133,8 @@ pub struct Panel {
     pub markers: Vec<Marker>,
     /// Free text lines drawn inside the panel, between its title and the plot, wrapped to the
     /// panel width (e.g. "model B: viscous damping only, the measured curve is overdamped").
+    /// Too many are drawn smaller, then the last ones are cut (the crate page, "Text that does
+    /// not fit").
     pub notes: Vec<String>,
     /// Where the legend goes.
     pub legend: LegendPosition,

@@ -48,7 +48,8 @@ pub(crate) fn drawing_error<E: std::error::Error + Send + Sync>(
 ///
 /// # Errors
 /// [`PlotError`] for an invalid figure description (size, layout, ranges, axis labels, widths).
-/// Bad data never fail: see [`RenderReport::skipped`].
+/// Bad data never fail: see [`RenderReport::skipped`]; nor does text that does not fit: see
+/// [`RenderReport::warnings`] and the crate page.
 pub fn render_svg_string(figure: &Figure) -> Result<(String, RenderReport), PlotError> {
     validate(figure)?;
     ensure_font()?;

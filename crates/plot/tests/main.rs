@@ -1,8 +1,11 @@
 //! The plotting layer: a 2×2 figure with every kind of content, rendered to SVG and PNG, and the
-//! documented behaviour on bad data and bad descriptions.
+//! documented behaviour on bad data and bad descriptions; the module `text` covers text that
+//! does not fit.
 //!
 //! Set `WHEELRAIL_PLOT_TEST_DIR` to keep the rendered files in that directory for inspection;
 //! otherwise they go to a unique directory under the system temp dir, removed at the end.
+
+mod text;
 
 use std::path::{Path, PathBuf};
 
@@ -552,25 +555,6 @@ fn outside_legend_narrows_the_plot() {
         b + 150 < a,
         "the plot narrows by the legend width: x = 10 at {a} px inside, {b} px outside"
     );
-}
-
-#[test]
-fn overcrowded_panels_are_typed_errors() {
-    let mut panel = Panel::new("crowded", Axis::linear("x (m)"), Axis::linear("y (m)"));
-    for i in 0..30 {
-        panel = panel.with_note(format!("note line {i}"));
-    }
-    match render_svg_string(&Figure::single("f", panel)) {
-        Err(PlotError::PanelTooCrowded {
-            panel: 0,
-            used_px,
-            available_px,
-            ..
-        }) => {
-            assert!(used_px > 0.45 * available_px);
-        }
-        other => panic!("expected PanelTooCrowded, got {other:?}"),
-    }
 }
 
 #[test]
