@@ -1,6 +1,10 @@
 //! The `wheelrail` command line: output formats, exit statuses, one-line errors.
 use std::process::{Command, Output};
 
+mod fuzz;
+mod kill;
+mod scenarios;
+
 fn wheelrail(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_wheelrail"))
         .args(args)
