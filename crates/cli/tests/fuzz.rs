@@ -693,15 +693,33 @@ fn flags_of(sub: &str) -> Vec<FlagSpec> {
     out
 }
 
-const SUBCOMMANDS: &[&str] = &[
-    "loadshare",
-    "characterize",
-    "backbone",
-    "frc",
-    "cusp",
-    "ehl",
-    "run",
-];
+/// The subcommands, as `wheelrail --help` lists them (`help` aside).
+fn subcommands() -> Vec<String> {
+    let o = Command::new(BIN).arg("--help").output().expect("help runs");
+    let text = String::from_utf8_lossy(&o.stdout).into_owned();
+    let subs: Vec<String> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("Commands:"))
+        .skip(1)
+        .take_while(|l| !l.trim().is_empty())
+        .filter_map(|l| l.split_whitespace().next().map(str::to_owned))
+        .filter(|s| s != "help")
+        .collect();
+    for want in [
+        "loadshare",
+        "characterize",
+        "backbone",
+        "frc",
+        "cusp",
+        "run",
+    ] {
+        assert!(
+            subs.iter().any(|s| s == want),
+            "{want} not in --help: {subs:?}"
+        );
+    }
+    subs
+}
 
 /// A value for `f` of subcommand `sub`; `dir` is the case's scratch folder.
 fn value_of(rng: &mut Rng, sub: &str, f: &FlagSpec, dir: &Path) -> String {
@@ -913,7 +931,9 @@ fn keep(dir: &Path, test: &str, case: usize) -> PathBuf {
 fn random_argument_vectors_of_every_subcommand_exit_cleanly() {
     let test = "fuzz_args";
     let mut rng = Rng::for_test(test);
-    let specs: Vec<(&str, Vec<FlagSpec>)> = SUBCOMMANDS.iter().map(|s| (*s, flags_of(s))).collect();
+    let subs = subcommands();
+    let specs: Vec<(&str, Vec<FlagSpec>)> =
+        subs.iter().map(|s| (s.as_str(), flags_of(s))).collect();
     for (sub, s) in &specs {
         assert!(
             *sub == "run" || s.len() >= 3,
