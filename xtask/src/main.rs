@@ -157,7 +157,7 @@ fn ehl_table() -> Result<()> {
     let start = Instant::now();
     let table = wheelrail_ehl::generate_table_with(
         &wheelrail_ehl::TableGrid::default(),
-        &wheelrail_ehl::TableSettings::default(),
+        &wheelrail_ehl::TableSettings::committed(),
         &mut TableProgress(start),
     )?;
     let path = root().join("crates/ehl/data/approach_table.json");

@@ -82,6 +82,23 @@ pub enum EhlError {
         /// Found count.
         found: usize,
     },
+    /// A table node whose quasi-static damping c̄0 = lim K″/Ω is negative beyond its
+    /// discretisation tolerance, in a generation that requires passivity
+    /// ([`crate::table::PassivityPolicy::Require`]).
+    #[error(
+        "table node M = {m}, L = {l} is not passive: quasi-static damping {damping:e} < \
+         -{tolerance:e} (its discretisation tolerance)"
+    )]
+    NotPassive {
+        /// Moes' M of the node.
+        m: f64,
+        /// Moes' L of the node.
+        l: f64,
+        /// c̄0 at the table's elastic reference.
+        damping: f64,
+        /// The node's discretisation tolerance (see [`crate::table::PassivityPolicy`]).
+        tolerance: f64,
+    },
     /// A JSON (de)serialisation error (its message).
     #[error("table JSON: {message}")]
     Json {

@@ -78,6 +78,38 @@ pub struct DynamicPoint {
     pub central_film_per_approach: Complex,
 }
 
+/// The quasi-static coefficients of one displacement: K*(Ω) = K′(0) + iΩ c̄0 + O(Ω²), so that
+/// c̄0 = lim_{Ω→0} K″/Ω (the damping coefficient, dimensionless: c = c̄0 · L p_h R/u_m in SI).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct QuasiStaticStiffness {
+    /// K′(0), the static stiffness.
+    pub stiffness: f64,
+    /// c̄0 = dK″/dΩ at Ω = 0.
+    pub damping: f64,
+}
+
+impl QuasiStaticStiffness {
+    /// The same displacement with another elastic reference (approach only; units of b): the
+    /// Ω → 0 expansion of [`shift_elastic_reference`], K′ → K′/(1 + γK′),
+    /// c̄0 → c̄0/(1 + γK′)², γ = ln(ℓ_to/ℓ_from)/π.
+    pub fn with_reference(self, from: f64, to: f64) -> Self {
+        let d = 1.0 + (to / from).ln() / std::f64::consts::PI * self.stiffness;
+        Self {
+            stiffness: self.stiffness / d,
+            damping: self.damping / (d * d),
+        }
+    }
+}
+
+/// The quasi-static coefficients on both displacements.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct QuasiStaticPoint {
+    /// On the mutual approach (elastic reference of the grid settings).
+    pub approach: QuasiStaticStiffness,
+    /// On the central film.
+    pub film: QuasiStaticStiffness,
+}
+
 /// The dynamic coefficients over a set of frequencies.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct FrequencyResponse {
@@ -89,6 +121,8 @@ pub struct FrequencyResponse {
     pub load_integral: f64,
     /// The static limit (Ω = 0): the slope of the steady solutions.
     pub static_limit: DynamicPoint,
+    /// The quasi-static expansion K′(0) + iΩ c̄0 (exact derivative, no finite Ω).
+    pub quasi_static: QuasiStaticPoint,
     /// One entry per frequency, in the order given.
     pub points: Vec<DynamicPoint>,
 }
@@ -227,24 +261,12 @@ impl Linearisation {
             non_negative("omega", omega)?;
         }
         let dim = self.jac.nrows();
-        let mut lu = DenseLu::new(dim);
-        {
-            let mut a = lu.matrix(dim);
-            for j in 0..dim {
-                for i in 0..dim {
-                    a[(i, j)] = self.jac[(i, j)];
-                }
-            }
-        }
-        lu.factor().map_err(|e| EhlError::Singular {
-            stage: "frequency-domain solve (real Jacobian)",
-            size: dim,
-            pivot_ratio: e.pivot_ratio,
-        })?;
+        let mut lu = self.real_lu()?;
         let mut rhs = vec![0.0; dim];
         rhs[dim - 1] = -1.0; // ΔH00 = −Δ̂, Δ̂ = 1
         let mut x0 = rhs.clone();
         lu.solve(&mut x0);
+        let quasi_static = self.quasi_static_from(&mut lu, &x0);
         let x0: Vec<c64> = x0.iter().map(|&v| c64::new(v, 0.0)).collect();
         let (df, dhc) = self.observe(&x0);
         let static_limit = Self::point(0.0, df, dhc);
@@ -273,8 +295,73 @@ impl Linearisation {
             l: self.l,
             load_integral: self.load_integral,
             static_limit,
+            quasi_static,
             points,
         })
+    }
+
+    /// The quasi-static coefficients K′(0) and c̄0 = lim K″/Ω on both displacements, from the
+    /// exact Ω-derivative: with y0 = J⁻¹e, (J + iΩB)⁻¹e = y0 − iΩ J⁻¹B y0 + O(Ω²).
+    ///
+    /// # Errors
+    /// [`EhlError::Singular`] for a singular Jacobian.
+    pub fn quasi_static(&self) -> Result<QuasiStaticPoint, EhlError> {
+        let mut lu = self.real_lu()?;
+        let dim = self.jac.nrows();
+        let mut x0 = vec![0.0; dim];
+        x0[dim - 1] = -1.0;
+        lu.solve(&mut x0);
+        Ok(self.quasi_static_from(&mut lu, &x0))
+    }
+
+    /// The real LU of J.
+    fn real_lu(&self) -> Result<DenseLu, EhlError> {
+        let dim = self.jac.nrows();
+        let mut lu = DenseLu::new(dim);
+        {
+            let mut a = lu.matrix(dim);
+            for j in 0..dim {
+                for i in 0..dim {
+                    a[(i, j)] = self.jac[(i, j)];
+                }
+            }
+        }
+        lu.factor().map_err(|e| EhlError::Singular {
+            stage: "frequency-domain solve (real Jacobian)",
+            size: dim,
+            pivot_ratio: e.pivot_ratio,
+        })?;
+        Ok(lu)
+    }
+
+    /// The quasi-static coefficients from J factored in `lu` and y0 = J⁻¹e.
+    fn quasi_static_from(&self, lu: &mut DenseLu, y0: &[f64]) -> QuasiStaticPoint {
+        let dim = y0.len();
+        // y1 = −J⁻¹ B y0 (the load row of B is zero: ΔH00 stays −Δ̂ at every Ω)
+        let mut y1 = vec![0.0; dim];
+        for (j, &v) in y0.iter().enumerate() {
+            if v != 0.0 {
+                for (yi, &b) in y1.iter_mut().zip(self.sq.col(j).iter()) {
+                    *yi -= b * v;
+                }
+            }
+        }
+        lu.solve(&mut y1);
+        let to_c = |v: &[f64]| v.iter().map(|&x| c64::new(x, 0.0)).collect::<Vec<_>>();
+        let (f0, h0) = self.observe(&to_c(y0));
+        let (f1, h1) = self.observe(&to_c(&y1));
+        let (f0, h0, f1, h1) = (f0.re, h0.re, f1.re, h1.re);
+        // K_film = −ΔF/ΔH_c = −(f0 + s f1)/(h0 + s h1)
+        QuasiStaticPoint {
+            approach: QuasiStaticStiffness {
+                stiffness: f0,
+                damping: f1,
+            },
+            film: QuasiStaticStiffness {
+                stiffness: -f0 / h0,
+                damping: -(f1 * h0 - f0 * h1) / (h0 * h0),
+            },
+        }
     }
 
     /// As [`Linearisation::response`] but with one complex LU per frequency (the reference the
@@ -287,6 +374,7 @@ impl Linearisation {
         let mut points = Vec::with_capacity(omegas.len());
         let (df, dhc) = self.solve_symbol(c64::new(0.0, 0.0), &mut lu)?;
         let static_limit = Self::point(0.0, df, dhc);
+        let quasi_static = self.quasi_static()?;
         for &omega in omegas {
             non_negative("omega", omega)?;
             let (df, dhc) = self.solve_symbol(c64::new(0.0, omega), &mut lu)?;
@@ -297,6 +385,7 @@ impl Linearisation {
             l: self.l,
             load_integral: self.load_integral,
             static_limit,
+            quasi_static,
             points,
         })
     }

@@ -1,5 +1,8 @@
 //! Dense LU (faer, partial pivoting) on preallocated storage, real and complex, as in the
-//! dynamics crate's harmonic-balance Newton.
+//! dynamics crate's harmonic-balance Newton, with the rows equilibrated first (each divided by
+//! its largest entry): the Reynolds rows of a long inlet carry ε = H³/(η̄λ̄) with H up to
+//! X²/2, so row magnitudes span many decades (1e11 at M = 0.1 with a 250 b inlet), which
+//! would otherwise defeat the pivot-ratio test and degrade partial pivoting.
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
@@ -23,6 +26,8 @@ macro_rules! dense_lu {
         pub(crate) struct $name {
             a: Mat<$t>,
             n: usize,
+            /// 1/max_j |a_ij| of each row of the last factorisation.
+            row_scale: Vec<f64>,
             perm: Vec<usize>,
             perm_inv: Vec<usize>,
             stack: MemBuffer,
@@ -42,6 +47,7 @@ macro_rules! dense_lu {
                 Self {
                     a: Mat::zeros(capacity, capacity),
                     n: 0,
+                    row_scale: vec![1.0; capacity],
                     perm: vec![0; capacity],
                     perm_inv: vec![0; capacity],
                     stack: MemBuffer::new(req),
@@ -69,6 +75,25 @@ macro_rules! dense_lu {
                         pivot_ratio: f64::NAN,
                     });
                 }
+                let scale = &mut self.row_scale[..n];
+                scale.fill(0.0);
+                for j in 0..n {
+                    for (i, s) in scale.iter_mut().enumerate() {
+                        *s = s.max($abs(block[(i, j)]));
+                    }
+                }
+                if scale.iter().any(|&s| s == 0.0) {
+                    return Err(Singular { pivot_ratio: 0.0 });
+                }
+                for s in scale.iter_mut() {
+                    *s = 1.0 / *s;
+                }
+                let mut block = block;
+                for j in 0..n {
+                    for (i, &s) in scale.iter().enumerate() {
+                        block[(i, j)] *= s;
+                    }
+                }
                 factor::lu_in_place(
                     block,
                     &mut self.perm[..n],
@@ -94,6 +119,9 @@ macro_rules! dense_lu {
             pub(crate) fn solve(&mut self, b: &mut [$t]) {
                 let n = self.n;
                 debug_assert!(b.len() == n);
+                for (x, &s) in b.iter_mut().zip(&self.row_scale[..n]) {
+                    *x *= s;
+                }
                 let perm = PermRef::new_checked(&self.perm[..n], &self.perm_inv[..n], n);
                 let lu = self.a.as_ref().submatrix(0, 0, n, n);
                 solve::solve_in_place(

@@ -183,6 +183,24 @@ pub fn solve_steady_at_load(
     load_ratio: f64,
     settings: &SteadySettings,
 ) -> Result<SteadySolution, EhlError> {
+    solve_levels(problem, load_ratio, settings).map(|(fine, _)| fine)
+}
+
+/// [`solve_steady`], and the solution of the second-finest grid level (half the intervals),
+/// when the nested grids have one and it converged: the same discrete solution that
+/// [`solve_steady`] gives with that node count (the same levels, solved the same way).
+pub(crate) fn solve_steady_with_coarse(
+    problem: &Problem,
+    settings: &SteadySettings,
+) -> Result<(SteadySolution, Option<SteadySolution>), EhlError> {
+    solve_levels(problem, 1.0, settings)
+}
+
+fn solve_levels(
+    problem: &Problem,
+    load_ratio: f64,
+    settings: &SteadySettings,
+) -> Result<(SteadySolution, Option<SteadySolution>), EhlError> {
     positive("load_ratio", load_ratio)?;
     settings.grid.validate()?;
     at_least(
@@ -213,10 +231,11 @@ pub fn solve_steady_at_load(
     }
     sizes.reverse();
 
-    let mut levels = Vec::with_capacity(sizes.len());
+    let mut levels: Vec<LevelReport> = Vec::with_capacity(sizes.len());
     let mut total = 0;
     let mut state: Option<State> = None;
     let mut last = None;
+    let mut coarse = None;
     for (index, &nodes) in sizes.iter().enumerate() {
         let grid = Grid::new(nodes, inlet, outlet);
         let sys = System::new(problem, grid, settings.grid.elastic_reference);
@@ -229,6 +248,29 @@ pub fn solve_steady_at_load(
             Ok((st, level)) => {
                 total += level.iterations;
                 levels.push(level);
+                if index + 2 == sizes.len() {
+                    let coarse_settings = SteadySettings {
+                        grid: GridSettings {
+                            nodes,
+                            ..settings.grid
+                        },
+                        ..*settings
+                    };
+                    coarse = Some(extract(
+                        problem,
+                        &coarse_settings,
+                        load_ratio,
+                        &sys,
+                        &st,
+                        &ws.fields,
+                        SteadyDiagnostics {
+                            levels: levels.clone(),
+                            iterations: total,
+                            reynolds_residual: level.newton.reynolds_residual,
+                            load_residual: level.newton.load_residual,
+                        },
+                    ));
+                }
                 state = Some(st);
                 last = Some((sys, ws));
             }
@@ -237,6 +279,7 @@ pub fn solve_steady_at_load(
             Err(EhlError::NotConverged { iterations, .. }) if index + 1 < sizes.len() => {
                 total += iterations;
                 state = None;
+                coarse = None;
             }
             Err(e) => return Err(e),
         }
@@ -244,7 +287,7 @@ pub fn solve_steady_at_load(
     let st = state.expect("at least one level");
     let (sys, ws) = last.expect("at least one level");
     let fine = levels.last().expect("at least one level").newton;
-    Ok(extract(
+    let solution = extract(
         problem,
         settings,
         load_ratio,
@@ -257,18 +300,24 @@ pub fn solve_steady_at_load(
             reynolds_residual: fine.reynolds_residual,
             load_residual: fine.load_residual,
         },
-    ))
+    );
+    Ok((solution, coarse))
 }
 
-/// The Hertz pressure of this load (half-width and peak √w in the reference scaling) and the
+/// The Hertz pressure of this load (half-width and peak √w in the reference scaling; wider for
+/// thick films) and the
 /// H00 that puts Moes' film at X = 0.
 fn initial_state(sys: &System, problem: &Problem, load_ratio: f64) -> State {
     let n = sys.nodes();
-    let a = load_ratio.sqrt();
+    // a thick film spreads its pressure over the width (2 H_est)^{1/2} of its inlet, wider
+    // than the Hertz zone (M ≲ 2): a Hertz-like start of that width and the same load
+    let width = (2.0 * estimated_film(problem, load_ratio)).sqrt();
+    let a = load_ratio.sqrt().max(width);
+    let peak = load_ratio / a;
     let mut p: Vec<f64> = (0..n)
         .map(|i| {
             let x = sys.grid.x(i as isize) / a;
-            a * (1.0 - x * x).max(0.0).sqrt()
+            peak * (1.0 - x * x).max(0.0).sqrt()
         })
         .collect();
     p[0] = 0.0;

@@ -212,3 +212,85 @@ fn elastic_reference_shifts_the_compliance_by_ln_l_over_pi() {
     assert!(rel(moved.re, k25.storage) < 1e-7);
     assert!(rel(moved.im, k25.loss) < 1e-6);
 }
+
+/// The quasi-static coefficients are the exact Ω → 0 limit: K′(0) is the static limit and
+/// c̄0 = K″/Ω at a small Ω to O(Ω²), on both displacements; moving c̄0 to another elastic
+/// reference agrees with the complex shift at that Ω.
+#[test]
+fn quasi_static_coefficients_are_the_small_omega_limit() {
+    let (_, sol) = leaf(401);
+    let lin = Linearisation::new(&sol).expect("linearises");
+    let omega = 1e-3;
+    let r = lin.response(&[omega]).expect("solves");
+    let q = lin.quasi_static().expect("solves");
+    assert_eq!(q, r.quasi_static);
+    assert!(rel(q.approach.stiffness, r.static_limit.approach.storage) < 1e-10);
+    assert!(rel(q.film.stiffness, r.static_limit.film.storage) < 1e-10);
+    let p = r.points[0];
+    assert!(rel(p.approach.loss / omega, q.approach.damping) < 1e-5);
+    assert!(rel(p.film.loss / omega, q.film.damping) < 1e-5);
+    assert!(q.approach.damping > 0.0 && q.film.damping > 0.0);
+    let moved = shift_elastic_reference(p.approach.complex(), 1.0, 25.0);
+    let qm = q.approach.with_reference(1.0, 25.0);
+    assert!(rel(moved.re, qm.stiffness) < 1e-5);
+    assert!(rel(moved.im / omega, qm.damping) < 1e-5);
+}
+
+/// The settings of the non-passive checks: 501 nodes on the table's domain rule and
+/// reference (coarse, for test time; the sign and the size of the effect hold to 4001 nodes
+/// and a 2× longer inlet, see the crate docs).
+fn transition_settings() -> SteadySettings {
+    let t = wheelrail_ehl::TableSettings::default().steady;
+    SteadySettings {
+        grid: GridSettings {
+            nodes: 501,
+            ..t.grid
+        },
+        ..t
+    }
+}
+
+/// In the rigid–piezoviscous transition (M = 1, L = 15) the quasi-static damping is negative,
+/// and it is a property of the transient model, not of the linearisation: an imposed
+/// sinusoidal approach at Ω = 0.1 of 2 % of the film gives the same negative K″ in the
+/// nonlinear BDF2 transient (which solves the complementarity, with its free cavitation
+/// boundary, at every step) within 3 % (the amplitude nonlinearity; on 1001 nodes with an
+/// 8-width inlet an amplitude of 1.1 % of the film moves the cavitation boundary by a node and
+/// changes K″ by 2.3 %: crate docs). The load-controlled steady state is nevertheless stable:
+/// a load impulse decays.
+#[test]
+fn negative_quasi_static_damping_is_in_the_transient_model() {
+    let s = transition_settings();
+    let sol = solve_steady(&problem(1.0, 15.0), &s).expect("converges");
+    let lin = Linearisation::new(&sol).expect("linearises");
+    let q = lin.quasi_static().expect("solves").approach;
+    assert!(q.damping < 0.0, "c0 = {}", q.damping);
+    let omega = 0.1;
+    let per_period = 100;
+    let dt = 2.0 * PI / omega / per_period as f64;
+    let a = 0.02 * sol.minimum_film;
+    let ts = TransientSettings {
+        time_step: dt,
+        ..TransientSettings::default()
+    };
+    let out = run_with_approach(&sol, ts, 3 * per_period, |t| a * (omega * t).sin())
+        .expect("transient runs");
+    let tail = &out[out.len() - 2 * per_period..];
+    let k = ratio(
+        project(tail, omega, |s| s.load_integral - sol.load_integral),
+        project(tail, omega, |s| s.approach),
+    );
+    let want = lin.at_bdf2(omega, dt).expect("solves").approach;
+    assert!(want.loss < 0.0 && k.1 < 0.0, "{k:?} vs {want:?}");
+    assert!(rel(k.1, want.loss) < 0.03, "{k:?} vs {want:?}");
+    // an impulse in the load decays under load control
+    let impulse = TransientSettings {
+        time_step: 0.05,
+        ..ts
+    };
+    let out =
+        run_with_load(&sol, impulse, 300, |t| if t <= 0.5 { 1.01 } else { 1.0 }).expect("runs");
+    let early = out[20].approach.abs();
+    let late = out[299].approach.abs();
+    assert!(late < 1e-3 * early, "impulse {early:e} → {late:e}");
+}

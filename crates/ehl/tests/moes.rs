@@ -118,3 +118,107 @@ fn central_film_is_insensitive_to_the_inlet_length() {
     assert!(b.domain_inlet < 1.3 * a.domain_inlet);
     assert!(rel(a.central_film, b.central_film) < 5e-3);
 }
+
+/// The film at the pressure maximum (Moes' rigid asymptotes H_RI = 3/M and
+/// H_RP = 1.287 L^{2/3} are films at the pressure maximum: 1 + ξ_e² = 1.2257 times the
+/// central gap of rigid cylinders, ξ_e = 0.4751 the Reynolds outlet of the rigid-isoviscous
+/// solution).
+fn film_at_peak(s: &SteadySolution) -> f64 {
+    let i = (0..s.x.len())
+        .max_by(|&a, &b| s.pressure[a].total_cmp(&s.pressure[b]))
+        .expect("nodes");
+    s.film[i] * s.problem.moes_factor()
+}
+
+/// The table's settings with `nodes` nodes.
+fn table_settings(nodes: usize) -> wheelrail_ehl::SteadySettings {
+    let t = wheelrail_ehl::TableSettings::default().steady;
+    wheelrail_ehl::SteadySettings {
+        grid: wheelrail_ehl::GridSettings { nodes, ..t.grid },
+        ..t
+    }
+}
+
+/// Rigid cylinders: isoviscous, the central gap is Martin's 2.448/M and the film at the
+/// pressure maximum Moes' H_RI = 3/M; piezoviscous (Barus) beyond the load at which the
+/// reduced pressure reaches 1/ᾱ, the gap is 1.0497 L^{2/3} and the film at the pressure
+/// maximum Moes' H_RP = 1.287 L^{2/3} (both from the rigid-isoviscous integrals; within 1 %,
+/// the inlet cut-off and the grid).
+#[test]
+fn rigid_limits_are_martin_and_moes_asymptotes() {
+    use wheelrail_ehl::{ModelOptions, Problem};
+    let rigid = |m: f64, l: f64| {
+        let options = ModelOptions {
+            elastic: false,
+            ..ModelOptions::default()
+        };
+        let p = Problem::new(m, l, options).expect("valid");
+        solve_steady(&p, &table_settings(1001)).expect("converges")
+    };
+    let ri = rigid(1.0, 0.0);
+    assert!(
+        rel(ri.central_film_moes, 2.448) < 0.01,
+        "{}",
+        ri.central_film_moes
+    );
+    assert!(rel(film_at_peak(&ri), 3.0) < 0.01, "{}", film_at_peak(&ri));
+    let l: f64 = 10.0;
+    let rp = rigid(3.0, l);
+    let gap = 1.0497 * l.powf(2.0 / 3.0);
+    assert!(
+        rel(rp.central_film_moes, gap) < 0.01,
+        "{} vs {gap}",
+        rp.central_film_moes
+    );
+    let h_rp = 1.287 * l.powf(2.0 / 3.0);
+    assert!(
+        rel(film_at_peak(&rp), h_rp) < 0.01,
+        "{} vs {h_rp}",
+        film_at_peak(&rp)
+    );
+}
+
+/// At small M (0.3 … 2, across the rigid–piezoviscous transition) the elastic solution's film
+/// at the pressure maximum follows Moes' formula within 5 %, while H(X = 0) is the rigid
+/// central gap, 0.78–0.86 of it (1/1.2257 = 0.816 in the rigid limit): the "H_c/Moes ≈ 0.81"
+/// of small M is the definition of the central film, not an error.
+#[test]
+fn small_m_film_at_the_pressure_maximum_follows_moes() {
+    for (m, l) in [
+        (0.3, 0.0),
+        (0.5, 10.0),
+        (1.0, 15.0),
+        (1.0, 17.0),
+        (2.0, 10.0),
+    ] {
+        let s = solve_steady(&problem(m, l), &table_settings(1001)).expect("converges");
+        let moes = moes_central_film(m, l);
+        let d = rel(film_at_peak(&s), moes);
+        assert!(
+            d < 0.05,
+            "M {m} L {l}: film at peak {} vs {moes}",
+            film_at_peak(&s)
+        );
+        if m <= 1.0 {
+            let r = s.central_film_moes / moes;
+            assert!((0.76..0.87).contains(&r), "M {m} L {l}: H(0)/Moes {r}");
+        }
+    }
+}
+
+/// The committed table's central films against Moes: within 7 % for M ≥ 3 (at M = 500 and
+/// 1000, L = 0, the solution with the table's 2001 nodes is 5.4 % and 6.8 % below Moes, of
+/// which about 0.6 % and 1.9 % are grid error and the rest the formula: the grid-converged
+/// solution is 5 % below Moes' H_EI = 2.621 M^{−1/5} there).
+#[test]
+fn committed_table_films_agree_with_moes() {
+    let t = wheelrail_ehl::Table::builtin().expect("parses");
+    let nl = t.grid.l.len();
+    for (k, &h) in t.central_film_moes.iter().enumerate() {
+        let (m, l) = (t.grid.m[k / nl], t.grid.l[k % nl]);
+        if m >= 3.0 {
+            let d = rel(h, moes_central_film(m, l));
+            assert!(d < 0.07, "M {m} L {l}: {h} vs {}", moes_central_film(m, l));
+        }
+    }
+}
