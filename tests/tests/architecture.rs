@@ -12,6 +12,7 @@ use wheelrail_tests::workspace_root;
 const ALLOWED: &[(&str, &[&str])] = &[
     ("wheelrail-validate", &[]),
     ("wheelrail-plot", &[]),
+    ("wheelrail-results", &[]),
     ("wheelrail-contact", &["wheelrail-validate"]),
     ("wheelrail-fitting", &["wheelrail-validate"]),
     ("wheelrail-dynamics", &["wheelrail-validate"]),
@@ -39,15 +40,18 @@ const ALLOWED: &[(&str, &[&str])] = &[
     (
         "wheelrail-figures",
         &[
+            "wheelrail-results",
             "wheelrail-sweep",
             "wheelrail-plot",
             "wheelrail-dynamics",
             "wheelrail-lubrication",
+            "wheelrail-ehl",
         ],
     ),
     (
         "wheelrail-cli",
         &[
+            "wheelrail-results",
             "wheelrail-sweep",
             "wheelrail-figures",
             "wheelrail-lubrication",
@@ -59,6 +63,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
         "wheelrail-paper",
         &[
             "wheelrail-fitting",
+            "wheelrail-results",
             "wheelrail-sweep",
             "wheelrail-figures",
             "wheelrail-plot",
@@ -72,6 +77,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
         &[
             "wheelrail-paper",
             "wheelrail-figures",
+            "wheelrail-results",
             "wheelrail-sweep",
             "wheelrail-ehl",
         ],

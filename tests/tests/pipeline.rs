@@ -25,6 +25,7 @@ impl Observer for Count {
 
 fn grid() -> Scenario {
     let mut s = Scenario::default();
+    s.characteristic.damping = wheelrail_lubrication::DampingModel::Paper;
     s.dynamics.points = 21;
     s.grid = GridSpec {
         sigma_um: Some(vec![0.3, 0.5]),

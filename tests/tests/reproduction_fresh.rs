@@ -19,9 +19,15 @@ fn docs_reproduction_md_is_what_the_current_code_computes() {
             .position(|(a, b)| a != b)
             .unwrap_or_else(|| want.lines().count().min(got.lines().count()));
         let show = |s: &str| s.lines().nth(first).unwrap_or("(end)").to_owned();
+        // the line in the committed file: the provenance table sits before the first difference
+        let removed = committed.lines().count() - want.lines().count();
+        let before = committed
+            .lines()
+            .position(|l| l == wheelrail_paper::PROVENANCE_BEGIN)
+            .is_some_and(|p| p < first);
         panic!(
             "docs/reproduction.md is stale: line {} reads\n  {}\nbut the current code computes\n  {}\nrun `cargo xtask reproduce` and commit the result",
-            first + 1,
+            first + 1 + if before { removed } else { 0 },
             show(&want),
             show(&got)
         );

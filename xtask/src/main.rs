@@ -18,7 +18,7 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use wheelrail_paper::{ReproduceSettings, reproduce};
-use wheelrail_sweep::outputs::{OutputDir, Program};
+use wheelrail_results::{OutputDir, Program};
 
 #[derive(Parser)]
 #[command(name = "xtask", about = "Developer tasks for wheelrail")]

@@ -12,10 +12,10 @@ use crate::say;
 #[derive(Args, Debug)]
 pub struct BackboneArgs {
     /// Stiffness index α (dimensionless; 1 is linear).
-    #[arg(long, value_name = "A", allow_negative_numbers = true)]
+    #[arg(long, value_name = "A", allow_hyphen_values = true)]
     alpha: f64,
     /// Non-linear stiffness rate β_n (dimensionless) [default: 1, the paper's simplification].
-    #[arg(long, value_name = "B", allow_negative_numbers = true)]
+    #[arg(long, value_name = "B", allow_hyphen_values = true)]
     beta_n: Option<f64>,
     #[command(flatten)]
     flags: ScenarioFlags<BackboneCmd>,

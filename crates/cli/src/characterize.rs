@@ -80,7 +80,7 @@ pub fn run(a: &CharacterizeArgs) -> Result<(), Failure> {
         },
         Err(e) => say!(
             out,
-            "  damping    not fitted: {e} (try --damping solid-only or --damping given)"
+            "  damping    no law: {e} (another --damping model, or a wider --damping-n-min/--damping-n-max, may have one)"
         ),
     }
     let eq = &c.equilibrium;

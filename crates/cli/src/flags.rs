@@ -24,6 +24,8 @@ pub enum Cmd {
     Frc,
     /// `wheelrail cusp`.
     Cusp,
+    /// `wheelrail ehl`.
+    Ehl,
 }
 
 /// The value a flag takes.
@@ -60,8 +62,10 @@ pub struct Flag {
     pub chain: bool,
 }
 
-use Cmd::{Backbone, Characterize, Cusp, Frc, Loadshare};
+use Cmd::{Backbone, Characterize, Cusp, Ehl, Frc, Loadshare};
 const CONTACT: &[Cmd] = &[Loadshare, Characterize, Frc, Cusp];
+/// The smooth contact of `wheelrail ehl`: no surface, no vehicle but the static load.
+const FILM: &[Cmd] = &[Loadshare, Characterize, Frc, Cusp, Ehl];
 const SYSTEM: &[Cmd] = &[Characterize, Frc, Cusp];
 const RESPONSE: &[Cmd] = &[Frc, Cusp];
 
@@ -107,18 +111,18 @@ pub const FLAGS: &[Flag] = &[
     row("surface.sigma_um", "sigma-um", "µm", "RMS roughness σ of the surface heights", Kind::Real, CONTACT),
     row("surface.asperity_density_per_m2", "asperity-density-per-m2", "1/m²", "asperity (summit) density η (not published: chosen)", Kind::Real, CONTACT),
     row("surface.asperity_radius_um", "asperity-radius-um", "µm", "asperity summit radius β (not published: chosen)", Kind::Real, CONTACT),
-    row("operation.speed_kmh", "speed-kmh", "km/h", "running speed u, the mean surface velocity in pure rolling", Kind::Real, CONTACT),
-    row("operation.medium", "medium", "–", "liquid at the interface (MODEL.md §1 properties)", Kind::Name(media), CONTACT),
-    row("operation.load_kn", "load-kn", "kN", "total normal load of the single solve [default: the static load W_s = m g + P0 g]", Kind::Real, &[Loadshare]),
-    row("geometry.wheel_radius_m", "wheel-radius-m", "m", "wheel radius R (reduced radius; the rail is a plane)", Kind::Real, CONTACT),
-    row("geometry.contact_length_m", "contact-length-m", "m", "length L of the equivalent line contact (not published: chosen)", Kind::Real, CONTACT),
+    row("operation.speed_kmh", "speed-kmh", "km/h", "running speed u, the mean surface velocity in pure rolling", Kind::Real, FILM),
+    row("operation.medium", "medium", "–", "liquid at the interface (MODEL.md §1 properties)", Kind::Name(media), FILM),
+    row("operation.load_kn", "load-kn", "kN", "total normal load of the single solve [default: the static load W_s = m g + P0 g]", Kind::Real, &[Loadshare, Ehl]),
+    row("geometry.wheel_radius_m", "wheel-radius-m", "m", "wheel radius R (reduced radius; the rail is a plane)", Kind::Real, FILM),
+    row("geometry.contact_length_m", "contact-length-m", "m", "length L of the equivalent line contact (not published: chosen)", Kind::Real, FILM),
     row("geometry.nominal_area_m2", "nominal-area-m2", "m²", "nominal area A_n of the asperity field", Kind::Real, CONTACT),
-    row("materials.wheel_youngs_modulus_pa", "wheel-youngs-modulus-pa", "Pa", "Young's modulus of the wheel E1", Kind::Real, CONTACT),
-    row("materials.wheel_poisson_ratio", "wheel-poisson-ratio", "–", "Poisson ratio of the wheel ν1, in [0, 0.5)", Kind::Real, CONTACT),
-    row("materials.rail_youngs_modulus_pa", "rail-youngs-modulus-pa", "Pa", "Young's modulus of the rail E2", Kind::Real, CONTACT),
-    row("materials.rail_poisson_ratio", "rail-poisson-ratio", "–", "Poisson ratio of the rail ν2, in [0, 0.5)", Kind::Real, CONTACT),
-    row("vehicle.wheel_mass_kg", "wheel-mass-kg", "kg", "wheel(set) mass m", Kind::Real, CONTACT),
-    row("vehicle.axle_load_t", "axle-load-t", "t", "axle load P0, as a mass", Kind::Real, CONTACT),
+    row("materials.wheel_youngs_modulus_pa", "wheel-youngs-modulus-pa", "Pa", "Young's modulus of the wheel E1", Kind::Real, FILM),
+    row("materials.wheel_poisson_ratio", "wheel-poisson-ratio", "–", "Poisson ratio of the wheel ν1, in [0, 0.5)", Kind::Real, FILM),
+    row("materials.rail_youngs_modulus_pa", "rail-youngs-modulus-pa", "Pa", "Young's modulus of the rail E2", Kind::Real, FILM),
+    row("materials.rail_poisson_ratio", "rail-poisson-ratio", "–", "Poisson ratio of the rail ν2, in [0, 0.5)", Kind::Real, FILM),
+    row("vehicle.wheel_mass_kg", "wheel-mass-kg", "kg", "wheel(set) mass m", Kind::Real, FILM),
+    row("vehicle.axle_load_t", "axle-load-t", "t", "axle load P0, as a mass", Kind::Real, FILM),
     row("vehicle.suspension_stiffness_n_per_m", "suspension-stiffness-n-per-m", "N/m", "suspension stiffness k1 (not published: chosen)", Kind::Real, SYSTEM),
     row("vehicle.suspension_damping_n_s_per_m", "suspension-damping-n-s-per-m", "N·s/m", "suspension damping c1 (not published: chosen)", Kind::Real, SYSTEM),
     row("vehicle.contact_loss_factor", "contact-loss-factor", "–", "loss factor η_c of the solid contact, Eq. 15 (not published: chosen)", Kind::Real, SYSTEM),
@@ -128,6 +132,8 @@ pub const FLAGS: &[Flag] = &[
     Flag { only_with: Some(("characteristic.damping.model", "given")), ..row("characteristic.damping.b", "b", "N·s/m", "b of the given damping law", Kind::Real, SYSTEM) },
     row("characteristic.window_low_factor", "window-low-factor", "× W_s", "lower end of the characteristic's load window", Kind::Real, SYSTEM),
     row("characteristic.window_high_factor", "window-high-factor", "× W_s", "upper end of the load window", Kind::Real, SYSTEM),
+    row("characteristic.damping_window_low_factor", "damping-window-low-factor", "× W_s", "lower end of the loads the damping law is fitted on (inside the load window)", Kind::Real, SYSTEM),
+    row("characteristic.damping_window_high_factor", "damping-window-high-factor", "× W_s", "upper end of the loads the damping law is fitted on", Kind::Real, SYSTEM),
     row("characteristic.curve_points", "curve-points", "–", "number of loads on the characteristic curve (geometric sequence)", Kind::Count(limits::CURVE_POINTS), SYSTEM),
     row("characteristic.damping_n_min", "damping-n-min", "–", "lower bound of the damping index n searched by the fit of C_t = c z^n + b", Kind::Real, SYSTEM),
     row("characteristic.damping_n_max", "damping-n-max", "–", "upper bound of the damping index n searched by the fit", Kind::Real, SYSTEM),
@@ -184,7 +190,11 @@ fn set(v: &mut toml::Value, key: &str, value: toml::Value) {
 fn default_text(key: &str) -> Option<String> {
     let d = toml::Value::try_from(Scenario::default()).ok()?;
     match lookup(&d, key)? {
-        toml::Value::Float(x) => Some(x.to_string()),
+        toml::Value::Float(x) => Some(if x.abs() > 0.0 && !(1e-3..1e6).contains(&x.abs()) {
+            format!("{x:e}")
+        } else {
+            x.to_string()
+        }),
         toml::Value::Integer(i) => Some(i.to_string()),
         toml::Value::String(s) => Some(s.clone()),
         toml::Value::Boolean(b) => Some(b.to_string()),
@@ -197,10 +207,15 @@ fn arg(f: &Flag) -> Arg {
     let mut help = format!("{} ({})", f.help, f.unit);
     let mut a = Arg::new(f.flag).long(f.flag);
     a = match f.kind {
-        Kind::Real => a
-            .value_name("X")
-            .value_parser(clap::value_parser!(f64))
-            .allow_negative_numbers(true),
+        Kind::Real => {
+            if let Some((lo, hi)) = limits::range_of(f.key) {
+                help.push_str(&format!(" [range: {lo:e} to {hi:e}]"));
+            }
+            // hyphen values: clap does not take -2.2e-1 for a negative number
+            a.value_name("X")
+                .value_parser(clap::value_parser!(f64))
+                .allow_hyphen_values(true)
+        }
         Kind::Count(max) => {
             help.push_str(&format!(" [max: {max}]"));
             a.value_name("N").value_parser(clap::value_parser!(u64))
@@ -247,7 +262,7 @@ macro_rules! subcommand_marker {
     )+};
 }
 subcommand_marker!(LoadshareCmd => Loadshare, CharacterizeCmd => Characterize,
-    BackboneCmd => Backbone, FrcCmd => Frc, CuspCmd => Cusp);
+    BackboneCmd => Backbone, FrcCmd => Frc, CuspCmd => Cusp, EhlCmd => Ehl);
 
 impl<C: Subcommand> clap::FromArgMatches for ScenarioFlags<C> {
     fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
@@ -315,10 +330,12 @@ impl<C: Subcommand> ScenarioFlags<C> {
                 if actual != want {
                     let other =
                         row_of(C::CMD, key).map_or(key.to_owned(), |o| format!("--{}", o.flag));
+                    let given = match show(value) {
+                        v if v.is_empty() => format!("--{}", f.flag),
+                        v => format!("--{} {v}", f.flag),
+                    };
                     return Err(Failure::Input(format!(
-                        "--{} {}: has no effect unless {other} {want} (it is {other} {actual})",
-                        f.flag,
-                        show(value),
+                        "{given}: has no effect unless {other} {want} (it is {other} {actual})"
                     )));
                 }
             }
@@ -342,6 +359,7 @@ fn show(v: &toml::Value) -> String {
     match v {
         toml::Value::String(s) => s.clone(),
         toml::Value::Boolean(_) => String::new(),
+        toml::Value::Float(x) => crate::output::short(*x),
         other => other.to_string(),
     }
 }

@@ -15,24 +15,24 @@ use crate::say;
 #[derive(Args, Debug, Clone, Default)]
 pub struct DimensionlessArgs {
     /// Stiffness index α (dimensionless mode).
-    #[arg(long, value_name = "A", allow_negative_numbers = true)]
+    #[arg(long, value_name = "A", allow_hyphen_values = true)]
     pub alpha: Option<f64>,
     /// Damping index n (dimensionless mode).
-    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub damping_index: Option<f64>,
     /// ζ1 = (c1 + b)/(2 m ω_s) (dimensionless mode).
-    #[arg(long, value_name = "Z1", allow_negative_numbers = true)]
+    #[arg(long, value_name = "Z1", allow_hyphen_values = true)]
     pub zeta1: Option<f64>,
     /// ζ2 = c δ^n/(2 m ω_s) (dimensionless mode).
-    #[arg(long, value_name = "Z2", allow_negative_numbers = true)]
+    #[arg(long, value_name = "Z2", allow_hyphen_values = true)]
     pub zeta2: Option<f64>,
     /// Non-linear stiffness rate β_n (dimensionless mode) [default: 1, the paper's
     /// simplification]. The chain computes it from the static equilibrium.
-    #[arg(long, value_name = "B", allow_negative_numbers = true)]
+    #[arg(long, value_name = "B", allow_hyphen_values = true)]
     pub beta_n: Option<f64>,
     /// Suspension-only damping ratio ζ_s, the damping left after contact loss in the full model
     /// (dimensionless mode) [default: 0]. The chain computes c1/(2 m ω_s).
-    #[arg(long, value_name = "ZS", allow_negative_numbers = true)]
+    #[arg(long, value_name = "ZS", allow_hyphen_values = true)]
     pub zeta_suspension: Option<f64>,
 }
 
@@ -43,14 +43,13 @@ pub struct DimensionlessArgs {
 /// (and optionally --beta-n, --zeta-suspension). Chain: give none of them; the scenario flags
 /// (all optional, MODEL.md §1 defaults) go through load sharing, the characteristic curve, its
 /// fits and the static equilibrium to the dimensionless parameters, with β_n computed. The
-/// chain needs a damping law: the printed `paper` damping cannot be fitted, so use --damping
-/// solid-only or --damping given there.
+/// chain needs a damping law: the printed `paper` damping cannot be fitted.
 #[derive(Args, Debug)]
 pub struct FrcArgs {
     #[command(flatten)]
     oscillator: DimensionlessArgs,
     /// Dimensionless forcing F = F_e/(m ω_s² δ) (dimensionless mode).
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
+    #[arg(long, value_name = "F", allow_hyphen_values = true)]
     force: Option<f64>,
     #[command(flatten)]
     flags: ScenarioFlags<FrcCmd>,

@@ -9,11 +9,13 @@
 mod backbone;
 mod characterize;
 mod cusp;
+mod ehl;
 mod flags;
 mod frc;
 mod loadshare;
 mod output;
 mod run;
+mod tables;
 
 use std::process::ExitCode;
 
@@ -42,6 +44,9 @@ enum Command {
     /// The cusp of bistability: the smallest excitation with two coexisting responses
     /// (harmonic balance, two-parameter fold continuation).
     Cusp(cusp::CuspArgs),
+    /// The EHL film of the smooth line contact and its dynamic stiffness (issue 11): from Moes'
+    /// groups or the physical contact.
+    Ehl(ehl::EhlArgs),
     /// Runs a scenario file (or its grid) through the whole chain and writes results.json, CSV
     /// tables and plots, with a manifest.
     Run(run::RunArgs),
@@ -58,6 +63,7 @@ fn main() -> ExitCode {
         Command::Backbone(a) => backbone::run(&a),
         Command::Frc(a) => frc::run(&a),
         Command::Cusp(a) => cusp::run(&a),
+        Command::Ehl(a) => ehl::run(&a),
         Command::Run(a) => run::run(&a),
     };
     match result {

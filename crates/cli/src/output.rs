@@ -59,7 +59,14 @@ pub fn short(x: f64) -> String {
         let s = s.trim_end_matches('0').trim_end_matches('.');
         s.to_owned()
     } else {
-        format!("{x:.4e}")
+        let s = format!("{x:.4e}");
+        match s.split_once('e') {
+            Some((mantissa, exponent)) if mantissa.contains('.') => {
+                let m = mantissa.trim_end_matches('0').trim_end_matches('.');
+                format!("{m}e{exponent}")
+            }
+            _ => s,
+        }
     }
 }
 

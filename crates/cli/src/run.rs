@@ -4,7 +4,9 @@ use std::path::PathBuf;
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use wheelrail_sweep::outputs::{OutputDir, Program, write_run_tables};
+use wheelrail_results::{OutputDir, Program};
+
+use crate::tables::write_run_tables;
 use wheelrail_sweep::{Method, Observer, Scenario, run_grid};
 
 use crate::output::{Failure, emit, warn};

@@ -23,7 +23,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use serde_json::Value;
-use wheelrail_sweep::outputs::{LOCK, MANIFEST, read_manifest};
+use wheelrail_results::{LOCK, MANIFEST, read_manifest};
 
 /// The binary under test.
 pub(crate) const BIN: &str = env!("CARGO_BIN_EXE_wheelrail");

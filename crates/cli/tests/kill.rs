@@ -9,7 +9,7 @@
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use wheelrail_sweep::outputs::{LOCK, MANIFEST};
+use wheelrail_results::{LOCK, MANIFEST};
 
 use crate::fuzz::{
     Verdict, check_folder, entries, finish, judge, run_bin, scratch, shipped_scenarios, spawn,
@@ -171,7 +171,7 @@ fn a_killed_grid_run_leaves_no_manifest_or_one_that_matches_and_force_recovers()
             o.stderr
         );
         check_folder(&out, true, false).unwrap_or_else(|e| panic!("trial {trial} rerun: {e}"));
-        let m = wheelrail_sweep::outputs::read_manifest(&out).expect("complete");
+        let m = wheelrail_results::read_manifest(&out).expect("complete");
         let unlisted: Vec<String> = entries(&out)
             .into_iter()
             .filter(|n| !n.starts_with(".tmp-") && !m.files.iter().any(|f| &f.name == n))

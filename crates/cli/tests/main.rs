@@ -231,7 +231,7 @@ fn characterize_json_has_the_documented_keys() {
 
 #[test]
 fn characterize_paper_damping_reports_the_unfittable_curve() {
-    let o = wheelrail(&["characterize", "--json"]);
+    let o = wheelrail(&["characterize", "--json", "--damping", "paper"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     let d = &v["damping"];
@@ -395,12 +395,12 @@ fn frc_runs_the_chain_from_scenario_flags() {
     let beta_n = v["oscillator"]["beta_n"].as_f64().unwrap();
     assert!(beta_n < 1.0 && beta_n > 0.999, "beta_n computed: {beta_n}");
     // the printed paper damping has no law: a clear error naming the way out
-    let o = wheelrail(&["frc", "--points", "9"]);
+    let o = wheelrail(&["frc", "--points", "9", "--damping", "paper"]);
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);
     assert_eq!(err.trim_end().lines().count(), 1);
     assert!(
-        err.contains("overdamped") && err.contains("--damping solid-only"),
+        err.contains("overdamped") && err.contains("characteristic.damping"),
         "{err}"
     );
 }

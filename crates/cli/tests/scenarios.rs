@@ -7,7 +7,7 @@
 use std::path::Path;
 use std::time::Instant;
 
-use wheelrail_sweep::outputs::{MANIFEST, read_manifest};
+use wheelrail_results::{MANIFEST, read_manifest};
 
 use crate::fuzz::{
     Outcome, Verdict, check_folder, entries, finish, judge, quick, run_bin, scratch,

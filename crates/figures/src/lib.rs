@@ -7,9 +7,11 @@
 //! plot can always be matched with the tables beside it.
 #![warn(missing_docs)]
 
+mod ehl;
 mod panels;
 mod run;
 
+pub use ehl::ehl_figure;
 pub use panels::{
     CharacteristicCase, PublishedLaw, backbone_panel, damping_panel, force_deflection_panel,
     frc_panel, sweep_series,

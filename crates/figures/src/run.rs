@@ -1,7 +1,7 @@
 //! The figures of a `wheelrail run`, written into its results folder.
 
 use wheelrail_plot::{Figure, Panel, PlotError, render_png, render_svg_string};
-use wheelrail_sweep::outputs::{OutputDir, OutputError};
+use wheelrail_results::{OutputDir, OutputError};
 use wheelrail_sweep::{RunResult, SweepError};
 
 use crate::panels::{

@@ -46,5 +46,40 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
+/// The `ehl` damping along a 40-point characteristic (issue 11: ≤ 10 ms), the curve's
+/// load-sharing solves outside the timed closure, beside `solid-only` on the same curve.
+fn bench_ehl(c: &mut Criterion) {
+    use wheelrail_lubrication::{CharacteristicSettings, DampingModel, SystemParams, characterize};
+    let system = SystemParams {
+        mass_kg: 413.0,
+        gravity_m_per_s2: 9.81,
+        static_load_n: (413.0 + 14_000.0) * 9.81,
+        suspension_stiffness_n_per_m: 1e6,
+        suspension_damping_n_s_per_m: 1e4,
+        loss_factor: 0.05,
+    };
+    let settings = CharacteristicSettings::default();
+    for medium in [MediumPreset::Water, MediumPreset::Oil] {
+        let e = equivalent_modulus(2.06e11, 0.3, 2.06e11, 0.3).expect("valid moduli");
+        let s = RoughSurface::new(0.4e-6, 1.0e10, 20e-6).expect("valid surface");
+        let field = AsperityField::new(s, e, 0.01).expect("valid field");
+        let contact = LubricatedContact::new(field, 0.43, 0.015, medium.medium(), 200.0 / 3.6)
+            .expect("valid contact");
+        let ch = characterize(&contact, &system, &settings).expect("the curve solves");
+        for model in [DampingModel::Ehl, DampingModel::SolidOnly] {
+            // parse the table once, outside the timing
+            black_box(ch.damping(&contact, &system, &model, &settings, 4.8e4).ok());
+            c.bench_function(
+                &format!(
+                    "damping/40-point curve, {}, {}",
+                    model.name(),
+                    medium.name()
+                ),
+                |b| b.iter(|| ch.damping(&contact, &system, black_box(&model), &settings, 4.8e4)),
+            );
+        }
+    }
+}
+
+criterion_group!(benches, bench, bench_ehl);
 criterion_main!(benches);

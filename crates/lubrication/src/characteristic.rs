@@ -90,6 +90,11 @@ pub enum DampingModel {
     Paper,
     /// The solid part only: C_t = C_a = η_c (m K_a)^{1/2}.
     SolidOnly,
+    /// The liquid film's own damping from a transient EHL line-contact solution, on the mutual
+    /// approach of the bodies, evaluated on the fluid's share of the load (the film carries
+    /// F/γ1 on a modulus E'/γ1, Gelinck–Schipper) at the oscillator's frequency, in parallel
+    /// with the asperities: C_t = C_a + C_film (MODEL.md §8; `crate::film_damping`).
+    Ehl,
     /// A damping law supplied by the user: C_t = c z_a^n + b (z_a in m, C_t in N·s/m).
     Given {
         /// Coefficient c.
@@ -103,13 +108,14 @@ pub enum DampingModel {
 
 impl DampingModel {
     /// Every model's name, as written in files and on the command line.
-    pub const NAMES: [&'static str; 3] = ["paper", "solid-only", "given"];
+    pub const NAMES: [&'static str; 4] = ["paper", "solid-only", "ehl", "given"];
 
     /// The model's name.
     pub fn name(&self) -> &'static str {
         match self {
             DampingModel::Paper => "paper",
             DampingModel::SolidOnly => "solid-only",
+            DampingModel::Ehl => "ehl",
             DampingModel::Given { .. } => "given",
         }
     }
@@ -128,6 +134,7 @@ impl DampingModel {
         let model = match name {
             "paper" => DampingModel::Paper,
             "solid-only" => DampingModel::SolidOnly,
+            "ehl" => DampingModel::Ehl,
             "given" => {
                 let need = |key: &str, v: Option<f64>| {
                     v.ok_or_else(|| {
@@ -236,6 +243,12 @@ pub struct CharacteristicSettings {
     pub window_high_factor: f64,
     /// Number of loads, a geometric sequence with both ends included.
     pub points: usize,
+    /// Lower end of the loads the damping law (Eq. 18) is fitted on, × W_s: the law is used by
+    /// the dynamics about the static load, and the `ehl` film damping has a maximum near the
+    /// film's M ≈ 3 that no c z^n + b follows over the whole window (docs/model.md §4a).
+    pub damping_window_low_factor: f64,
+    /// Upper end of the damping law's loads, × W_s.
+    pub damping_window_high_factor: f64,
     /// The load-sharing solve at each load.
     pub load_share: LoadShareSettings,
     /// The stiffness fit (Eq. 12).
@@ -257,9 +270,18 @@ impl Default for CharacteristicSettings {
             window_low_factor: 0.1,
             window_high_factor: 3.0,
             points: 40,
+            damping_window_low_factor: 0.5,
+            damping_window_high_factor: 2.0,
             load_share: LoadShareSettings::default(),
             stiffness_fit: PowerLawSettings::default(),
-            damping_fit: OffsetPowerLawSettings::default(),
+            // wider than MODEL.md §4.3's [−3, 3]: narrow deflection ranges want |n| up to
+            // about 5 (docs/model.md §7, item 10); the scan keeps its 0.1 spacing
+            damping_fit: OffsetPowerLawSettings {
+                n_min: -8.0,
+                n_max: 8.0,
+                scan_points: 161,
+                ..OffsetPowerLawSettings::default()
+            },
             gate: QualityGate::default(),
             exponent_bound_margin: 1e-3,
         }
@@ -303,10 +325,12 @@ pub struct Characteristic {
 pub struct DampingPoint {
     /// Solid damping C_a = η_c (m K_a)^{1/2}.
     pub solid_damping_n_s_per_m: f64,
-    /// Liquid damping: C_l of Eq. 16 for the `paper` model, 0 for the others.
+    /// Liquid damping: C_l of Eq. 16 for `paper`, the film's C_film for `ehl`, 0 otherwise.
     pub liquid_damping_n_s_per_m: f64,
     /// Total damping C_t of the model.
     pub damping_n_s_per_m: f64,
+    /// The film's dynamic coefficients behind C_film (`ehl` only).
+    pub film: Option<crate::FilmDamping>,
 }
 
 /// The damping law C_t = c z_a^n + b along the curve: fitted, or given by the user.
@@ -421,15 +445,23 @@ impl Characteristic {
     /// real contact area, which vanishes at full film); [`LubricationError::InvalidInput`] for a
     /// non-finite parameter of a given law or an invalid system. A law that does not follow the
     /// curve is not an error here: it is the curve's `law`.
+    ///
+    /// `frequency_rad_s` is the angular frequency at which a frequency-dependent model (`ehl`)
+    /// is evaluated: the oscillator's natural frequency ω_s in the pipeline.
     pub fn damping(
         &self,
         contact: &LubricatedContact,
         system: &SystemParams,
         model: &DampingModel,
         settings: &CharacteristicSettings,
+        frequency_rad_s: f64,
     ) -> Result<DampingCurve, LubricationError> {
         let fit = &settings.damping_fit;
+        if *model == DampingModel::Ehl {
+            positive("frequency_rad_s", frequency_rad_s)?;
+        }
         system.validate()?;
+        let (fit_low, fit_high) = damping_window(system, settings)?;
         if let DampingModel::Given { c, n, b } = *model {
             finite("damping_c", c)?;
             finite("damping_n", n)?;
@@ -441,16 +473,26 @@ impl Characteristic {
         for p in &self.curve {
             let solid = system.loss_factor * (system.mass_kg * p.asperity_stiffness_n_per_m).sqrt();
             let h = p.film_thickness_m;
-            let liquid = match model {
+            let (liquid, film) = match model {
                 DampingModel::Paper => {
                     let free = a_n - p.real_area_m2;
-                    0.6 * free * free * free / p.real_area_m2 * mu0
-                        / (std::f64::consts::PI * h * h * h)
+                    let cl = 0.6 * free * free * free / p.real_area_m2 * mu0
+                        / (std::f64::consts::PI * h * h * h);
+                    (cl, None)
                 }
-                _ => 0.0,
+                DampingModel::Ehl => {
+                    let f = crate::ehl::film_damping(
+                        contact,
+                        p.force_n,
+                        p.fluid_load_ratio,
+                        frequency_rad_s,
+                    )?;
+                    (f.damping_n_s_per_m, Some(f))
+                }
+                DampingModel::SolidOnly | DampingModel::Given { .. } => (0.0, None),
             };
             let total = match *model {
-                DampingModel::Paper => solid + liquid,
+                DampingModel::Paper | DampingModel::Ehl => solid + liquid,
                 DampingModel::SolidOnly => solid,
                 DampingModel::Given { c, n, b } => c * p.deflection_m.powf(n) + b,
             };
@@ -461,13 +503,34 @@ impl Characteristic {
                 solid_damping_n_s_per_m: solid,
                 liquid_damping_n_s_per_m: liquid,
                 damping_n_s_per_m: total,
+                film,
             });
         }
         let law = match *model {
             DampingModel::Given { c, n, b } => Ok(DampingLaw { c, n, b, fit: None }),
             _ => {
-                let z = self.deflections_m();
-                let ct: Vec<f64> = points.iter().map(|p| p.damping_n_s_per_m).collect();
+                let (z, ct): (Vec<f64>, Vec<f64>) = self
+                    .curve
+                    .iter()
+                    .zip(&points)
+                    .filter(|(c, _)| (fit_low..=fit_high).contains(&c.force_n))
+                    .map(|(c, p)| (c.deflection_m, p.damping_n_s_per_m))
+                    .unzip();
+                if let Some((c, p)) = self
+                    .curve
+                    .iter()
+                    .zip(&points)
+                    .filter(|(c, _)| (fit_low..=fit_high).contains(&c.force_n))
+                    .find(|(_, p)| p.damping_n_s_per_m < 0.0)
+                {
+                    let film = p.film.unwrap_or(crate::ehl::FilmDamping::NONE);
+                    return Err(LubricationError::NonPassive {
+                        load_n: c.force_n,
+                        moes_m: film.moes_m,
+                        moes_l: film.moes_l,
+                        damping_n_s_per_m: p.damping_n_s_per_m,
+                    });
+                }
                 fit_offset_power_law(&z, &ct, fit)
                     .and_then(|f| gated(f, settings))
                     .map(|fit| DampingLaw {
@@ -539,6 +602,38 @@ fn window(
         return err("at least 4 points are needed to fit c z^n + b with an error estimate");
     }
     Ok((low, high))
+}
+
+/// The loads the damping law is fitted on (N): inside the load window, with at least 4 curve
+/// points (checked by the fit).
+fn damping_window(
+    system: &SystemParams,
+    settings: &CharacteristicSettings,
+) -> Result<(f64, f64), LubricationError> {
+    let (low, high) = window(system, settings)?;
+    let fit_low = settings.damping_window_low_factor * system.static_load_n;
+    let fit_high = settings.damping_window_high_factor * system.static_load_n;
+    let err = |reason| {
+        Err(LubricationError::InvalidWindow {
+            low_n: fit_low,
+            high_n: fit_high,
+            points: settings.points,
+            reason,
+        })
+    };
+    if !(fit_low.is_finite() && fit_high.is_finite()) || fit_low >= fit_high {
+        return err(
+            "the damping window is empty or inverted (damping_window_low_factor >= damping_window_high_factor)",
+        );
+    }
+    // the window's ends are curve points; a relative slack keeps them inside after rounding
+    let slack = 1e-9;
+    if fit_low < low * (1.0 - slack) || fit_high > high * (1.0 + slack) {
+        return err(
+            "the damping window must lie inside the load window (window_low_factor, window_high_factor)",
+        );
+    }
+    Ok((fit_low * (1.0 - slack), fit_high * (1.0 + slack)))
 }
 
 fn serialize_damping<S: serde::Serializer>(

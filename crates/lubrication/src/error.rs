@@ -38,6 +38,9 @@ pub enum LubricationError {
         /// p_c − p_GW at `x_high` (Pa).
         residual_high_pa: f64,
     },
+    /// The EHL film model failed (outside its table, or an invalid film).
+    #[error("the EHL film model: {0}")]
+    Ehl(#[from] wheelrail_ehl::EhlError),
     /// A power-law fit of a characteristic failed.
     #[error("fit failed: {0}")]
     Fit(#[from] FitError),
@@ -81,6 +84,25 @@ pub enum LubricationError {
     InfiniteDamping {
         /// The load (N).
         load_n: f64,
+    },
+    /// The total damping is negative at a load the damping law is fitted on: the `ehl` film
+    /// is not passive there (its band M_f ≈ 0.75–1.1, L_f ≳ 12, where the film formed in the
+    /// inlet lags the approach and the rolling drive feeds the vibration), and the solid
+    /// damping does not outweigh it. No damping law is fitted through it.
+    #[error(
+        "the damping is negative ({damping_n_s_per_m:.4e} N·s/m) at load {load_n:.4e} N \
+         (film M = {moes_m:.3}, L = {moes_l:.3}): the EHL film is not passive there, so no \
+         damping law is fitted (docs/model.md §4a)"
+    )]
+    NonPassive {
+        /// The load (N).
+        load_n: f64,
+        /// Moes' M of the film's share.
+        moes_m: f64,
+        /// Moes' L of the film's share.
+        moes_l: f64,
+        /// The total damping (N·s/m).
+        damping_n_s_per_m: f64,
     },
     /// A characteristic-curve window is empty or inverted, or has too few points.
     #[error("load window [{low_n:e}, {high_n:e}] N with {points} points: {reason}")]

@@ -46,6 +46,7 @@
 
 mod characteristic;
 mod dynamic;
+mod ehl;
 mod error;
 mod film;
 mod loadshare;
@@ -58,6 +59,7 @@ pub use characteristic::{
 pub use dynamic::{
     DynamicParameters, InterfaceLaws, StaticEquilibrium, dynamic_parameters, static_equilibrium,
 };
+pub use ehl::{ELASTIC_REFERENCE_B, FilmDamping, film_damping};
 pub use error::LubricationError;
 pub use film::{MoesGroups, MoesInputs, moes_film_thickness_m};
 pub use loadshare::{GELINCK_SCHIPPER, LoadShare, LoadShareSettings, LubricatedContact};

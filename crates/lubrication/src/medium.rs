@@ -67,7 +67,10 @@ impl std::str::FromStr for MediumPreset {
         MediumPreset::ALL
             .into_iter()
             .find(|p| p.name() == s)
-            .ok_or_else(|| format!("unknown medium '{s}' (expected water, leaf-juice or oil)"))
+            .ok_or_else(|| {
+                let names: Vec<&str> = MediumPreset::ALL.iter().map(|p| p.name()).collect();
+                format!("unknown medium '{s}' (expected {})", names.join(", "))
+            })
     }
 }
 

@@ -35,13 +35,18 @@ fn settings() -> CharacteristicSettings {
     CharacteristicSettings::default()
 }
 
+/// The natural frequency ω_s of the default case (rad/s), at which `ehl` is evaluated here.
+const OMEGA_S: f64 = 4.8491e4;
+
 /// The curve of `contact` and the damping of `model` along it.
 fn with_damping(
     contact: &LubricatedContact,
     model: DampingModel,
 ) -> (wheelrail_lubrication::Characteristic, DampingCurve) {
     let ch = characterize(contact, &system(), &settings()).unwrap();
-    let d = ch.damping(contact, &system(), &model, &settings()).unwrap();
+    let d = ch
+        .damping(contact, &system(), &model, &settings(), OMEGA_S)
+        .unwrap();
     (ch, d)
 }
 
@@ -387,4 +392,144 @@ fn damping_models_read_from_names_and_tables() {
         let text = toml::to_string(&W { damping: m }).unwrap();
         assert_eq!(read(&text).unwrap(), m, "{text}");
     }
+}
+
+/// `ehl`: C_t = C_a + C_film, finite at full film (leaf juice and oil carry the whole window on
+/// the film, where Eq. 16 is infinite), and tending to `solid-only` as the film's share vanishes
+/// (the film's load F/γ1 and modulus E'/γ1 go to zero with 1/γ1).
+#[test]
+fn ehl_damping_is_finite_at_full_film_and_tends_to_solid_only() {
+    let oil = {
+        let e = equivalent_modulus(2.06e11, 0.3, 2.06e11, 0.3).unwrap();
+        let s = RoughSurface::new(0.4e-6, 1.0e10, 20e-6).unwrap();
+        let field = AsperityField::new(s, e, 0.01).unwrap();
+        LubricatedContact::new(field, 0.43, 0.015, MediumPreset::Oil.medium(), 200.0 / 3.6).unwrap()
+    };
+    let (ch, d) = with_damping(&oil, DampingModel::Ehl);
+    for (p, q) in ch.curve.iter().zip(&d.points) {
+        assert!((p.fluid_load_ratio - 1.0).abs() < 1e-12, "full film");
+        assert_eq!(q.solid_damping_n_s_per_m.to_bits(), 0.0f64.to_bits());
+        assert!(q.damping_n_s_per_m.is_finite());
+        let f = q.film.expect("the film's coefficients");
+        assert_eq!(
+            q.liquid_damping_n_s_per_m.to_bits(),
+            f.damping_n_s_per_m.to_bits()
+        );
+    }
+    // the mixed limit, point by point: C_film/C_a falls with the film's share
+    let c = contact(0.4, 200.0);
+    let medium = MediumPreset::Water;
+    let (ch, solid) = with_damping(&c, DampingModel::SolidOnly);
+    let p = &ch.curve[20];
+    let c_a = solid.points[20].solid_damping_n_s_per_m;
+    let shares = [1.0, 1e-2, 1e-4, 1e-6, 1e-8];
+    let films: Vec<f64> = shares
+        .iter()
+        .map(|&f| {
+            wheelrail_lubrication::film_damping(&c, p.force_n, f, OMEGA_S)
+                .unwrap()
+                .damping_n_s_per_m
+        })
+        .collect();
+    assert!(
+        films.windows(2).all(|w| w[1] < w[0]),
+        "{medium:?}: C_film does not fall with the film's share: {films:?}"
+    );
+    // below the table (M_f < 0.1) the thick-film similarity makes C_film ∝ M_f·(1/γ1) → 0
+    assert!(films[4] < 1e-3 * c_a, "{films:?} against C_a = {c_a}");
+    assert_eq!(
+        wheelrail_lubrication::film_damping(&c, p.force_n, 0.0, OMEGA_S)
+            .unwrap()
+            .damping_n_s_per_m
+            .to_bits(),
+        0.0f64.to_bits()
+    );
+}
+
+/// The damping law is fitted on the curve's loads inside the damping window only; a window
+/// outside the load window is refused; a negative total damping inside it is refused (oil at
+/// 200 km/h: the film at the lowest load, 0.1 W_s, has M_f ≈ 1.0 and L_f ≈ 15.4, inside the EHL
+/// model's non-passive band M ≈ 0.75–1.1, L ≳ 12 found by the table's generation).
+#[test]
+fn the_damping_law_is_fitted_in_its_window() {
+    let c = contact(0.4, 200.0);
+    let (ch, d) = with_damping(&c, DampingModel::SolidOnly);
+    let s = settings();
+    let w_s = system().static_load_n;
+    let inside = ch
+        .curve
+        .iter()
+        .filter(|p| {
+            p.force_n >= s.damping_window_low_factor * w_s * (1.0 - 1e-9)
+                && p.force_n <= s.damping_window_high_factor * w_s * (1.0 + 1e-9)
+        })
+        .count();
+    assert!(inside >= 4 && inside < ch.curve.len(), "{inside}");
+    let fit = d.law.as_ref().unwrap().fit.as_ref().unwrap();
+    assert_eq!(fit.quality.n_points, inside);
+
+    let outside = CharacteristicSettings {
+        damping_window_low_factor: 0.05,
+        ..settings()
+    };
+    match ch.damping(&c, &system(), &DampingModel::SolidOnly, &outside, OMEGA_S) {
+        Err(LubricationError::InvalidWindow { reason, .. }) => {
+            assert!(reason.contains("inside the load window"), "{reason}")
+        }
+        other => panic!("expected InvalidWindow, got {:?}", other.map(|_| ())),
+    }
+
+    let oil = {
+        let e = equivalent_modulus(2.06e11, 0.3, 2.06e11, 0.3).unwrap();
+        let s = RoughSurface::new(0.4e-6, 1.0e10, 20e-6).unwrap();
+        let field = AsperityField::new(s, e, 0.01).unwrap();
+        LubricatedContact::new(field, 0.43, 0.015, MediumPreset::Oil.medium(), 200.0 / 3.6).unwrap()
+    };
+    let whole = CharacteristicSettings {
+        damping_window_low_factor: settings().window_low_factor,
+        damping_window_high_factor: settings().window_high_factor,
+        ..settings()
+    };
+    let ch = characterize(&oil, &system(), &whole).unwrap();
+    match ch.damping(&oil, &system(), &DampingModel::Ehl, &whole, OMEGA_S) {
+        Err(LubricationError::NonPassive {
+            load_n,
+            moes_m,
+            moes_l,
+            damping_n_s_per_m,
+        }) => {
+            assert_eq!(load_n.to_bits(), ch.curve[0].force_n.to_bits());
+            assert!(
+                (0.75..=1.1).contains(&moes_m) && moes_l > 12.0,
+                "{moes_m} {moes_l}"
+            );
+            assert!(damping_n_s_per_m < 0.0);
+        }
+        other => panic!("expected NonPassive, got {:?}", other.map(|_| ())),
+    }
+    // the default window excludes that load and the law passes the gate
+    let (_, d) = with_damping(&oil, DampingModel::Ehl);
+    assert!(d.law.is_ok(), "{:?}", d.law.err());
+}
+
+/// The names of the damping models are written in three places (`NAMES`, `name`, `from_parts`):
+/// each name parses to a model that gives that name back, and every model is named (the match
+/// is exhaustive, so a new variant fails to compile here until it is listed).
+#[test]
+fn every_damping_model_is_named_once() {
+    fn listed(m: DampingModel) -> &'static str {
+        match m {
+            DampingModel::Paper => "paper",
+            DampingModel::SolidOnly => "solid-only",
+            DampingModel::Ehl => "ehl",
+            DampingModel::Given { .. } => "given",
+        }
+    }
+    for name in DampingModel::NAMES {
+        let params = (name == "given").then_some(1.0);
+        let m = DampingModel::from_parts(name, params, params, params).unwrap();
+        assert_eq!(m.name(), name);
+        assert_eq!(listed(m), name);
+    }
+    assert_eq!(DampingModel::NAMES.len(), 4);
 }

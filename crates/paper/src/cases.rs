@@ -148,8 +148,8 @@ pub struct CaseKey {
 /// σ = 0.2 µm (see the Table 3 section of the report).
 pub const TRACK_B_DAMPING_N_RANGE: (f64, f64) = (-8.0, 8.0);
 
-/// A published case characterised by track B: the curve, the printed damping model and
-/// solid-only damping along it.
+/// A published case characterised by track B: the curve, and the printed damping model,
+/// solid-only damping and `ehl` damping along it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TableCase {
     /// The published row.
@@ -160,6 +160,8 @@ pub struct TableCase {
     pub paper_damping: Result<DampingReport, String>,
     /// `solid-only` damping.
     pub solid_only: DampingReport,
+    /// `ehl` damping (the film's own, plus the solid's), or why it could not be evaluated.
+    pub ehl: Result<DampingReport, String>,
 }
 
 /// Everything the items share, computed once.
@@ -175,14 +177,16 @@ pub struct Inputs {
     pub plan: DynamicsPlan,
     /// Tables 2–3: the published cases through track B.
     pub tables: Vec<TableCase>,
-    /// Track B's chains (up to the oscillator) for every case a figure draws.
-    pub chains: Vec<(CaseKey, Chain)>,
+    /// Track B's chains (up to the oscillator) for every case a figure draws, or why a case
+    /// could not be characterised.
+    pub chains: Vec<(CaseKey, Result<Chain, String>)>,
 }
 
-/// The base scenario of the reproduction: MODEL.md §1 defaults, the reproduction's dynamics
-/// settings, and track B's damping-index range.
+/// The base scenario of the reproduction: MODEL.md §1 defaults, `ehl` damping, the reproduction's
+/// dynamics settings, and track B's damping-index range.
 pub fn base_scenario(settings: ReproduceSettings) -> Scenario {
     let mut base = Scenario::default();
+    base.characteristic.damping = DampingModel::Ehl;
     if settings.quick {
         base.dynamics.points = 41;
         base.dynamics.backbone_points = 11;
@@ -267,18 +271,27 @@ impl Inputs {
                     .damping(&problem, &DampingModel::Paper)
                     .map_err(|e| e.to_string());
                 let solid_only = curve.damping(&problem, &DampingModel::SolidOnly)?;
+                let ehl = curve
+                    .damping(&problem, &DampingModel::Ehl)
+                    .map_err(|e| e.to_string());
                 Ok(TableCase {
                     published: *c,
                     curve,
                     paper_damping,
                     solid_only,
+                    ehl,
                 })
             })
             .collect::<Result<_, _>>()?;
         let chains = track_b_keys()
             .par_iter()
-            .map(|&k| Ok((k, chain(&problem_of(&base, k)?)?)))
-            .collect::<Result<_, SweepError>>()?;
+            .map(|&k| {
+                let c = problem_of(&base, k)
+                    .and_then(|p| chain(&p))
+                    .map_err(|e| e.to_string());
+                (k, c)
+            })
+            .collect();
         Ok(Inputs {
             settings,
             published,
@@ -291,7 +304,10 @@ impl Inputs {
 
     /// Track B's chain of a case.
     pub fn chain(&self, key: CaseKey) -> Option<&Chain> {
-        self.chains.iter().find(|(k, _)| *k == key).map(|(_, c)| c)
+        self.chains
+            .iter()
+            .find(|(k, _)| *k == key)
+            .and_then(|(_, c)| c.as_ref().ok())
     }
 
     /// Track B's chain of water at `roughness` and `speed`.

@@ -3,8 +3,8 @@
 //!
 //! * Track A: the paper's own fitted laws (Tables 2–3; the media α of §4.1) wherever they exist,
 //!   through MODEL.md §5.1 with β_n = 1 as the paper simplifies.
-//! * Track B: wheelrail's pipeline from the MODEL.md §1 inputs, with the `paper` damping model,
-//!   and `solid-only` damping where the printed model leaves the contact overdamped.
+//! * Track B: wheelrail's pipeline from the MODEL.md §1 inputs, with `ehl` damping (the solid's
+//!   plus the film's own); the printed `paper` model is shown beside it in Table 3 and Fig. 6.
 //!
 //! Each table or figure is one module of [`items`] behind the [`Item`] trait (its figures,
 //! findings, CSV tables and report section) and one line of [`ITEMS`]. The computations several
@@ -17,7 +17,7 @@ use std::collections::BTreeMap;
 use rayon::prelude::*;
 use serde::Serialize;
 use wheelrail_plot::Figure;
-use wheelrail_sweep::outputs::{OutputDir, OutputError, Program};
+use wheelrail_results::{OutputDir, OutputError, Program};
 
 mod cases;
 mod error;
@@ -124,7 +124,11 @@ impl Reproduction {
         let mut seen: Vec<String> = Vec::new();
         let mut out = Vec::new();
         for (k, chain) in &self.inputs.chains {
-            for n in &chain.notes {
+            let notes = match chain {
+                Ok(c) => c.notes.clone(),
+                Err(e) => vec![format!("not characterised: {e}")],
+            };
+            for n in &notes {
                 if !seen.contains(n) {
                     seen.push(n.clone());
                     out.push(format!(
@@ -140,14 +144,13 @@ impl Reproduction {
     }
 
     /// The range of the damping ratio the printed model gives at the static deflection, over
-    /// track B's water contacts (the paper's tables are for water), where it was replaced.
+    /// the published (water) cases.
     fn printed_damping_ratio_range(&self) -> Option<(f64, f64)> {
         let zetas: Vec<f64> = self
             .inputs
-            .chains
+            .tables
             .iter()
-            .filter(|(k, _)| k.medium == wheelrail_lubrication::MediumPreset::Water)
-            .filter_map(|(_, c)| c.scenario_damping.as_ref())
+            .filter_map(|t| t.paper_damping.as_ref().ok())
             .map(|d| d.damping_ratio_at_static_deflection)
             .collect();
         (!zetas.is_empty()).then(|| finding::range(zetas))
@@ -164,7 +167,7 @@ impl Reproduction {
                     " (damping ratios of {lo:.1e} to {hi:.1e} at the static deflection, with water)"
                 )
             });
-        m.push_str(&format!("Two tracks for the dynamics. **Track A** uses the paper's own fitted laws (Tables 2–3; the media α of §4.1) wherever they exist, through MODEL.md §5.1 with β_n = 1 as the paper simplifies. **Track B** runs wheelrail's pipeline from the MODEL.md §1 inputs; the printed damping model (Eqs. 14–17) leaves the contact overdamped{ratio}, so track B's dynamics use `solid-only` damping, as each figure says.\n\n"));
+        m.push_str(&format!("Two tracks for the dynamics. **Track A** uses the paper's own fitted laws (Tables 2–3; the media α of §4.1) wherever they exist, through MODEL.md §5.1 with β_n = 1 as the paper simplifies. **Track B** runs wheelrail's pipeline from the MODEL.md §1 inputs with `ehl` damping: the asperities' solid damping plus the liquid film's own, from the EHL solution on the fluid's share of the load (docs/model.md). The printed damping model (Eqs. 14–17) would leave the contact overdamped{ratio}; it is shown in Table 3 and Fig. 6 only. Every track-B panel says which damping each case used.\n\n"));
         m.push_str(PROVENANCE_BEGIN);
         m.push_str("\n## Provenance\n\n| | |\n|---|---|\n");
         for (k, v) in provenance {

@@ -17,11 +17,10 @@
 //! | up and down sweeps | [`frequency_response`] | [`FrcReport`] |
 //! | the harmonic-balance branch, its stability and folds | [`harmonic_balance`] | [`HbReport`] |
 //! | the cusp of bistability | [`cusp`] | [`CuspReport`] |
+//! | the EHL film of the smooth contact and its dynamic stiffness | [`ehl::ehl_film`] | [`ehl::EhlReport`] |
 //! | the static chain up to the oscillator, in one pass | [`chain`] | [`Chain`] |
 //! | everything for one scenario | [`run`], [`run_scenario`] | [`RunResult`] |
 //! | a grid of scenarios in parallel, with progress | [`run_grid`] + an [`Observer`] | `Vec<Result<RunResult, _>>` |
-//! | a results folder: atomic files, a manifest, a lock | [`outputs::OutputDir`] | files |
-//! | results.json and the CSV tables of a run | [`outputs::write_run_tables`] | files |
 //!
 //! A [`Scenario`] holds every input of MODEL.md §1 in the units users think in (µm, km/h, kN, t),
 //! in sections, each default written once (in the section's `impl Default`, or taken from the
@@ -57,9 +56,9 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod ehl;
 mod error;
 pub mod limits;
-pub mod outputs;
 mod pipeline;
 mod problem;
 mod report;

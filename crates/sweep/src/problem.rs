@@ -80,13 +80,15 @@ fn key_error(key: &'static str) -> impl Fn(InvalidValue) -> SweepError {
     }
 }
 
-/// `check(key, value)` with the error re-keyed to the scenario key.
+/// `check(key, value)` with the error re-keyed to the scenario key, then the key's plausible
+/// range ([`limits::RANGES`]).
 fn checked(
     check: fn(&'static str, f64) -> Result<f64, InvalidValue>,
     key: &'static str,
     value: f64,
 ) -> Result<f64, SweepError> {
-    check(key, value).map_err(key_error(key))
+    check(key, value).map_err(key_error(key))?;
+    limits::check_range(key, value)
 }
 
 /// A count in `[min, max]`, as the `u32` the core crates take (`max` is below `u32::MAX`).
@@ -438,6 +440,37 @@ fn characteristic_settings(s: &Scenario) -> Result<CharacteristicSettings, Sweep
             format!("the load window [{low}, {high}] W_s is empty or inverted"),
         ));
     }
+    let fit_low = checked(
+        positive,
+        "characteristic.damping_window_low_factor",
+        c.damping_window_low_factor,
+    )?;
+    let fit_high = checked(
+        positive,
+        "characteristic.damping_window_high_factor",
+        c.damping_window_high_factor,
+    )?;
+    if fit_low >= fit_high {
+        return Err(invalid(
+            "characteristic.damping_window_low_factor",
+            fit_low,
+            format!("the damping window [{fit_low}, {fit_high}] W_s is empty or inverted"),
+        ));
+    }
+    if fit_low < low || fit_high > high {
+        let (key, value) = if fit_low < low {
+            ("characteristic.damping_window_low_factor", fit_low)
+        } else {
+            ("characteristic.damping_window_high_factor", fit_high)
+        };
+        return Err(invalid(
+            key,
+            value,
+            format!(
+                "the damping window [{fit_low}, {fit_high}] W_s must lie inside the load window [{low}, {high}] W_s"
+            ),
+        ));
+    }
     let points = count(
         "characteristic.curve_points",
         c.curve_points,
@@ -445,6 +478,20 @@ fn characteristic_settings(s: &Scenario) -> Result<CharacteristicSettings, Sweep
         limits::CURVE_POINTS,
         "at least 4 points are needed to fit c z^n + b with an error estimate",
     )?;
+    // the curve's loads are geometric over the load window; the damping law needs 4 of them
+    let in_fit = (0..points)
+        .map(|i| low * (high / low).powf(i as f64 / (points - 1) as f64))
+        .filter(|&f| f >= fit_low * (1.0 - 1e-9) && f <= fit_high * (1.0 + 1e-9))
+        .count();
+    if in_fit < 4 {
+        return Err(invalid(
+            "characteristic.damping_window_high_factor",
+            fit_high,
+            format!(
+                "the damping window [{fit_low}, {fit_high}] W_s holds {in_fit} of the {points} curve loads; the damping law needs at least 4 (widen it or raise characteristic.curve_points)"
+            ),
+        ));
+    }
     match c.z0 {
         Z0Rule::FilmAtWheelWeight => {}
         Z0Rule::FilmAtLoad { load_n } => {
@@ -490,6 +537,8 @@ fn characteristic_settings(s: &Scenario) -> Result<CharacteristicSettings, Sweep
         window_low_factor: low,
         window_high_factor: high,
         points: points as usize,
+        damping_window_low_factor: fit_low,
+        damping_window_high_factor: fit_high,
         damping_fit: OffsetPowerLawSettings {
             n_min,
             n_max,

@@ -228,6 +228,7 @@ impl CurveReport {
             &problem.system,
             model,
             &problem.characteristic,
+            self.equilibrium.natural_frequency_rad_s,
         )?;
         let (zeta1, zeta2) = match &curve.law {
             Ok(law) => {

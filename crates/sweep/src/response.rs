@@ -69,9 +69,9 @@ impl OscillatorSpec {
             return Err(SweepError::NoDampingLaw {
                 reason: format!(
                     "the {} damping curve cannot be summarised by C_t = c z^n + b ({why}); at the \
-                     static deflection it gives a damping ratio of {zeta_at_delta:.3e}{}; use \
-                     --damping solid-only or --damping given (scenario key \
-                     characteristic.damping)",
+                     static deflection it gives a damping ratio of {zeta_at_delta:.3e}{}; the \
+                     dynamics need another damping model (characteristic.damping) or a wider \
+                     range of n (characteristic.damping_n_min/max)",
                     damping.model_name(),
                     if zeta_at_delta > 1.0 {
                         ", an overdamped contact with no resonance"

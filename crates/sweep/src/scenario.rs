@@ -271,8 +271,14 @@ pub struct CharacteristicSpec {
     pub window_high_factor: f64,
     /// Number of loads (geometric, both ends included).
     pub curve_points: u64,
-    /// The damping model: `"paper"`, `"solid-only"`, or `{ model = "given", c = …, n = …,
-    /// b = … }` (C_t = c z_a^n + b, z_a in m, C_t in N·s/m).
+    /// Lower end of the loads the damping law is fitted on, as a multiple of W_s (inside the
+    /// load window): the law serves the dynamics about the static load.
+    pub damping_window_low_factor: f64,
+    /// Upper end of the loads the damping law is fitted on, as a multiple of W_s.
+    pub damping_window_high_factor: f64,
+    /// The damping model: `"ehl"` (the film's own damping from the EHL solution plus the
+    /// asperities', the default), `"solid-only"`, `"paper"` (Eqs. 14–17 as printed), or
+    /// `{ model = "given", c = …, n = …, b = … }` (C_t = c z_a^n + b, z_a in m, C_t in N·s/m).
     pub damping: DampingModel,
     /// Lower bound of the damping index n searched by the fit of C_t = c z^n + b.
     pub damping_n_min: f64,
@@ -296,7 +302,9 @@ impl Default for CharacteristicSpec {
             window_low_factor: d.window_low_factor,
             window_high_factor: d.window_high_factor,
             curve_points: d.points as u64,
-            damping: DampingModel::Paper,
+            damping_window_low_factor: d.damping_window_low_factor,
+            damping_window_high_factor: d.damping_window_high_factor,
+            damping: DampingModel::Ehl,
             damping_n_min: d.damping_fit.n_min,
             damping_n_max: d.damping_fit.n_max,
             fit_min_r_squared: d.gate.min_r_squared,
@@ -444,10 +452,23 @@ impl Scenario {
     /// [`ScenarioFileError::Parse`] for malformed TOML, unknown keys or wrong types;
     /// [`ScenarioFileError::Invalid`] for values out of range.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, ScenarioFileError> {
-        let scenario: Scenario = toml::from_str(text).map_err(|e| ScenarioFileError::Parse {
+        let parse = |e: toml::de::Error| ScenarioFileError::Parse {
             path: origin.to_owned(),
             message: one_line_toml_error(&e, text),
-        })?;
+        };
+        // every top-level key is a section: a section written as a list or a value would be
+        // read by position, with no key or unit
+        let table: toml::Table = toml::from_str(text).map_err(parse)?;
+        if let Some((key, value)) = table.iter().find(|(_, v)| !v.is_table()) {
+            return Err(ScenarioFileError::Parse {
+                path: origin.to_owned(),
+                message: format!(
+                    "`{key}` must be a section ([{key}] with its keys), not {}",
+                    value.type_str()
+                ),
+            });
+        }
+        let scenario: Scenario = toml::from_str(text).map_err(parse)?;
         scenario
             .validate()
             .map_err(|source| ScenarioFileError::Invalid {

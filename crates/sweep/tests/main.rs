@@ -1,4 +1,3 @@
 //! The sweep crate's integration tests, in one test binary.
 
-mod outputs;
 mod scenario;

@@ -106,6 +106,19 @@ fn errors_name_the_file_the_key_and_the_reason() {
     );
     let m = parse_error("[characteristic]\nwindow_low_factor = 2\nwindow_high_factor = 1\n");
     assert!(m.contains("characteristic.window_low_factor"), "{m}");
+    let m = parse_error("[characteristic]\ndamping_window_low_factor = 0.05\n");
+    assert!(
+        m.contains("characteristic.damping_window_low_factor")
+            && m.contains("inside the load window"),
+        "{m}"
+    );
+    let m = parse_error(
+        "[characteristic]\ndamping_window_low_factor = 1\ndamping_window_high_factor = 1.01\n",
+    );
+    assert!(
+        m.contains("characteristic.damping_window_high_factor") && m.contains("holds 0 of the 40"),
+        "{m}"
+    );
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! Beyond the paper's figures: the cusp of bistability per roughness at 200 km/h, both tracks,
 //! and the solid loss factor that would put track B's cusp at the paper's threshold.
 
-use wheelrail_lubrication::{DampingModel, MediumPreset};
+use wheelrail_lubrication::MediumPreset;
 use wheelrail_sweep::{CuspReport, OscillatorSpec, Problem, cusp};
 
 use super::fig10::PAPER_BISTABLE_FN;
@@ -85,7 +85,7 @@ pub fn compute(inputs: &Inputs) -> Result<Box<dyn Item>, PaperError> {
     }))
 }
 
-/// The cusp excitation ratio of track B at `roughness`, 200 km/h, with solid-only damping of
+/// The cusp excitation ratio of track B at `roughness`, 200 km/h, with its damping and the solid
 /// loss factor `eta_c`; +∞ when the branch has no fold within the cusp window; `None` when the
 /// chain or the continuation fails otherwise.
 fn track_b_cusp_excitation(inputs: &Inputs, roughness: Roughness, eta_c: f64) -> Option<f64> {
@@ -95,7 +95,6 @@ fn track_b_cusp_excitation(inputs: &Inputs, roughness: Roughness, eta_c: f64) ->
         Speed::U200.kmh(),
         MediumPreset::Water,
     );
-    s.characteristic.damping = DampingModel::SolidOnly;
     s.vehicle.contact_loss_factor = eta_c;
     let problem = Problem::new(&s).ok()?;
     let chain = wheelrail_sweep::chain(&problem).ok()?;
@@ -196,7 +195,7 @@ impl Item for Cusps {
                 .and_then(|k| k.cusp_excitation_ratio)
                 .map(|f| PAPER_BISTABLE_FN / f);
             m.push_str(&format!(
-                "\nWhy they differ: with the paper's own fits (track A) the net linear damping ζ1 + ζ2 of σ = 0.5 µm is only {zeta:.4} (the negative b of Table 3 nearly cancels the positive c δ^n), so folds appear at a forcing {} smaller than the paper's threshold; the sweeps at F_n = 1 already jump (Fig. 9, track A). Track B's solid-only damping (η_c = {}, chosen: not published) is stronger, and its cusp lies above F_n = 1 or beyond the fold window.",
+                "\nWhy they differ: with the paper's own fits (track A) the net linear damping ζ1 + ζ2 of σ = 0.5 µm is only {zeta:.4} (the negative b of Table 3 nearly cancels the positive c δ^n), so folds appear at a forcing {} smaller than the paper's threshold; the sweeps at F_n = 1 already jump (Fig. 9, track A). Track B's damping (ehl: the water film's, which is small, plus the solid's with η_c = {}, chosen: not published) is stronger, and its cusp lies above F_n = 1 or beyond the fold window.",
                 ratio.map_or("–".to_owned(), |x| format!("{x:.0} times")),
                 self.base_loss_factor
             ));

@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 use wheelrail_plot::{Axis, Figure, LegendPosition, Panel, Series, SeriesColor, SeriesStyle};
-use wheelrail_sweep::outputs::{OutputError, csv_text};
+use wheelrail_results::{OutputError, csv_text};
 use wheelrail_sweep::{LoadShareReport, load_share_grid};
 
 use super::{CsvFile, Item, ItemId, TableContext};

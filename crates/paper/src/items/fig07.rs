@@ -116,6 +116,16 @@ fn mms_at(b: &BackboneReport, z0: f64) -> f64 {
         .unwrap_or(f64::NAN)
 }
 
+/// κ of Eq. 36's leading term 1 − Ω0 ≈ κ Z0², from its smallest non-zero amplitude.
+fn leading_coefficient(b: &BackboneReport) -> f64 {
+    b.points
+        .iter()
+        .filter(|p| p.z0 != 0.0)
+        .min_by(|p, q| p.z0.abs().total_cmp(&q.z0.abs()))
+        .and_then(|p| p.omega0_mms.map(|w| (1.0 - w) / (p.z0 * p.z0)))
+        .unwrap_or(f64::NAN)
+}
+
 impl Fig07 {
     fn find(&self, panel: usize, curve: Curve) -> Option<&Entry> {
         self.panels[panel].iter().find(|e| e.curve == curve)
@@ -261,18 +271,37 @@ impl Item for Fig07 {
                 drop(MediumPreset::Oil),
             );
             let claim = "water changes Ω0 most, then leaf juice, then oil (§4.1; the conclusions say the reverse)";
-            let values =
+            let at_compare =
                 format!("1 − Ω0({Z0_COMPARE}): water {w:.4}, leaf juice {l:.4}, oil {o:.4}");
-            if !(w.is_finite() && l.is_finite() && o.is_finite()) {
-                out.push(Finding::new(
-                    "Fig. 7",
-                    claim,
-                    track.short(),
-                    Verdict::NotComparable,
-                    format!("{values}: Eq. 36 is not positive at Z0 = {Z0_COMPARE} for the α of a medium marked NaN (far outside the expansion's range)"),
-                ));
-                continue;
-            }
+            let (w, l, o, values) = if w.is_finite() && l.is_finite() && o.is_finite() {
+                (w, l, o, at_compare)
+            } else {
+                // Eq. 36 is not positive at Z0_COMPARE for a large α (far outside the
+                // expansion's range): compare the leading term κ of 1 − Ω0 ≈ κ Z0² instead
+                let kappa = |m: MediumPreset| {
+                    self.find(panel, Curve::Medium(m))
+                        .map_or(f64::NAN, |e| leading_coefficient(&e.report))
+                };
+                let (w, l, o) = (
+                    kappa(MediumPreset::Water),
+                    kappa(MediumPreset::LeafJuice),
+                    kappa(MediumPreset::Oil),
+                );
+                if !(w.is_finite() && l.is_finite() && o.is_finite()) {
+                    out.push(Finding::new(
+                        "Fig. 7",
+                        claim,
+                        track.short(),
+                        Verdict::NotComparable,
+                        "a medium has no backbone".to_string(),
+                    ));
+                    continue;
+                }
+                let values = format!(
+                    "Eq. 36 is not positive at Z0 = {Z0_COMPARE} for every medium, so the leading term κ of 1 − Ω0 ≈ κ Z0² is compared: water {w:.4}, leaf juice {l:.4}, oil {o:.4}"
+                );
+                (w, l, o, values)
+            };
             let section = w > l && l > o;
             let conclusions = o > l && l > w;
             out.push(Finding::new(

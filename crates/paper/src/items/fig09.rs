@@ -4,8 +4,7 @@ use wheelrail_lubrication::MediumPreset;
 use wheelrail_plot::Figure;
 
 use super::response::{
-    FrcCase, JUMP_HEADER, Job, at, figure, jump_csv, jump_rows, method_text, peak_s1,
-    solid_only_note,
+    FrcCase, JUMP_HEADER, Job, at, damping_note, figure, jump_csv, jump_rows, method_text, peak_s1,
 };
 use super::{CsvFile, Item, ItemId, TableContext};
 use crate::cases::{CaseKey, Inputs, Roughness, Speed, Track};
@@ -45,7 +44,7 @@ pub fn compute(inputs: &Inputs) -> Result<Box<dyn Item>, PaperError> {
     let cases = super::response::compute(inputs, &jobs)?;
     let notes = Roughness::ALL
         .iter()
-        .filter_map(|&r| solid_only_note(inputs, &at(&cases, Track::B, r)).map(|n| (r, n)))
+        .filter_map(|&r| damping_note(inputs, &at(&cases, Track::B, r)).map(|n| (r, n)))
         .collect();
     Ok(Box::new(Fig09 {
         cases,
@@ -178,10 +177,7 @@ impl Item for Fig09 {
         out
     }
 
-    fn tables(
-        &self,
-        ctx: &TableContext,
-    ) -> Result<Vec<CsvFile>, wheelrail_sweep::outputs::OutputError> {
+    fn tables(&self, ctx: &TableContext) -> Result<Vec<CsvFile>, wheelrail_results::OutputError> {
         Ok(vec![jump_csv("fig09_jumps.csv", &self.cases, ctx)?])
     }
 

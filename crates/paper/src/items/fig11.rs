@@ -4,8 +4,7 @@ use wheelrail_lubrication::MediumPreset;
 use wheelrail_plot::Figure;
 
 use super::response::{
-    FrcCase, JUMP_HEADER, Job, at, figure, jump_csv, jump_rows, method_text, peak_s1,
-    solid_only_note,
+    FrcCase, JUMP_HEADER, Job, at, damping_note, figure, jump_csv, jump_rows, method_text, peak_s1,
 };
 use super::{CsvFile, Item, ItemId, TableContext};
 use crate::cases::{CaseKey, Inputs, Roughness, Speed, Track};
@@ -59,7 +58,7 @@ pub fn compute(inputs: &Inputs) -> Result<Box<dyn Item>, PaperError> {
     let cases = super::response::compute(inputs, &jobs)?;
     let notes = Roughness::ALL
         .iter()
-        .filter_map(|&r| solid_only_note(inputs, &at(&cases, Track::B, r)).map(|n| (r, n)))
+        .filter_map(|&r| damping_note(inputs, &at(&cases, Track::B, r)).map(|n| (r, n)))
         .collect();
     Ok(Box::new(Fig11 {
         cases,
@@ -170,18 +169,22 @@ impl Item for Fig11 {
         out
     }
 
-    fn tables(
-        &self,
-        ctx: &TableContext,
-    ) -> Result<Vec<CsvFile>, wheelrail_sweep::outputs::OutputError> {
+    fn tables(&self, ctx: &TableContext) -> Result<Vec<CsvFile>, wheelrail_results::OutputError> {
         Ok(vec![jump_csv("fig11_jumps.csv", &self.cases, ctx)?])
     }
 
     fn section(&self) -> String {
-        format!(
+        let mut m = format!(
             "## Fig. 11 — frequency response by medium (`fig11_frc_medium_track_a.svg`, `_track_b`; `fig11_jumps.csv`)\n\n{}\n\n{JUMP_HEADER}{}",
             self.method,
             jump_rows(&self.cases)
-        )
+        );
+        if !self.without_dynamics.is_empty() {
+            m.push_str("\nTrack B cases without dynamics (no row above):\n\n");
+            for (r, medium, why) in &self.without_dynamics {
+                m.push_str(&format!("- {}, {}: {why}\n", r.label(), medium.name()));
+            }
+        }
+        m
     }
 }

@@ -1,10 +1,11 @@
 //! The paper's tables and figures, one module each, behind one trait.
 //!
 //! To add a figure: write a module with a `compute(&Inputs) -> Result<Box<dyn Item>, PaperError>`
-//! and an `impl Item` for its result, and add one line to [`ITEMS`](crate::ITEMS).
+//! and an `impl Item` for its result, add its `pub mod` line and `ItemId` variant here, and one
+//! line to [`ITEMS`](crate::ITEMS).
 
 use wheelrail_plot::Figure;
-use wheelrail_sweep::outputs::{OutputError, Program};
+use wheelrail_results::{OutputError, Program};
 
 use crate::finding::Finding;
 

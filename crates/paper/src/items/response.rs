@@ -4,7 +4,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 use wheelrail_plot::Figure;
-use wheelrail_sweep::outputs::{OutputError, csv_text};
+use wheelrail_results::{OutputError, csv_text};
 use wheelrail_sweep::{DynamicsPlan, FrcReport, HbReport, frequency_response, harmonic_balance};
 
 use super::{CsvFile, ItemId, TableContext};
@@ -128,23 +128,44 @@ pub fn figure(
     f
 }
 
-/// The panel note of a track-B panel whose dynamics use solid-only damping: the damping ratio of
-/// the printed model there.
-pub fn solid_only_note(inputs: &Inputs, cases: &[&FrcCase]) -> Option<String> {
-    let c = cases.first()?;
-    if c.damping != Some("solid-only") {
+/// The panel note of a track-B panel: the damping model behind each of its cases (the legend
+/// names the case), and, where the printed model was replaced, its damping ratio there.
+pub fn damping_note(inputs: &Inputs, cases: &[&FrcCase]) -> Option<String> {
+    let mut by_model: Vec<(&str, Vec<&str>)> = Vec::new();
+    for c in cases {
+        let model = c.damping.unwrap_or("–");
+        match by_model.iter_mut().find(|(m, _)| *m == model) {
+            Some((_, v)) => v.push(&c.legend),
+            None => by_model.push((model, vec![&c.legend])),
+        }
+    }
+    if by_model.is_empty() {
         return None;
     }
-    let zeta = inputs
-        .chain(c.key)
-        .and_then(|ch| ch.scenario_damping.as_ref())
-        .map(|d| d.damping_ratio_at_static_deflection);
-    Some(match zeta {
-        Some(z) => format!(
-            "solid-only damping: the paper's damping model is overdamped (ζ = {z:.1e} at δ)"
-        ),
-        None => "solid-only damping: the paper's damping model has no law here".to_owned(),
-    })
+    let mut note = if by_model.len() == 1 {
+        format!("damping: {}", by_model[0].0)
+    } else {
+        format!(
+            "damping: {}",
+            by_model
+                .iter()
+                .map(|(m, v)| format!("{m} ({})", v.join(", ")))
+                .collect::<Vec<_>>()
+                .join("; ")
+        )
+    };
+    let replaced = cases.iter().find_map(|c| {
+        inputs
+            .chain(c.key)
+            .and_then(|ch| ch.scenario_damping.as_ref())
+            .map(|d| d.damping_ratio_at_static_deflection)
+    });
+    if let Some(z) = replaced {
+        note.push_str(&format!(
+            "; solid-only where the paper's damping model is overdamped (ζ = {z:.1e} at δ)"
+        ));
+    }
+    Some(note)
 }
 
 /// The method sentence of a response section.

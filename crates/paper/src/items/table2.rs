@@ -1,7 +1,7 @@
 //! Table 2: the stiffness law F_k = k z_a^α, ours beside the paper's.
 
 use serde::Serialize;
-use wheelrail_sweep::outputs::{OutputError, csv_text};
+use wheelrail_results::{OutputError, csv_text};
 
 use super::{CsvFile, Item, ItemId, TableContext};
 use crate::cases::{Inputs, Roughness, Speed, TableCase};

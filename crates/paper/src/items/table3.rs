@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 use wheelrail_lubrication::CharacteristicSettings;
-use wheelrail_sweep::outputs::{OutputError, csv_text};
+use wheelrail_results::{OutputError, csv_text};
 
 use super::table2::series;
 use super::{CsvFile, Item, ItemId, TableContext};
@@ -92,7 +92,40 @@ struct Row {
     b_ours_n_s_per_m: Option<f64>,
     b_paper_n_s_per_m: f64,
     r_squared_ours: Option<f64>,
+    c_ehl: Option<f64>,
+    n_ehl: Option<f64>,
+    b_ehl_n_s_per_m: Option<f64>,
+    r_squared_ehl: Option<f64>,
     paper_model: String,
+}
+
+fn ehl_law(c: &TableCase) -> Option<&wheelrail_lubrication::DampingLaw> {
+    c.ehl.as_ref().ok().and_then(|d| d.curve.law.as_ref().ok())
+}
+
+fn ehl_text(c: &TableCase) -> [String; 3] {
+    match ehl_law(c) {
+        Some(l) => [
+            format!("{:.3e}", l.c),
+            format!("{:.4}", l.n),
+            format!("{:.3e}", l.b),
+        ],
+        None => {
+            let why = match &c.ehl {
+                Ok(d) => match &d.curve.law {
+                    Err(wheelrail_fitting::FitError::MinimumAtBound { bound, .. }) => {
+                        format!("no law (n on the bound {bound})")
+                    }
+                    Err(wheelrail_fitting::FitError::PoorFit { r_squared, .. }) => {
+                        format!("no law (R² = {r_squared:.3})")
+                    }
+                    _ => "no law".to_owned(),
+                },
+                Err(e) => format!("not evaluated ({e})"),
+            };
+            [why, "–".to_owned(), "–".to_owned()]
+        }
+    }
 }
 
 fn paper_model_text(c: &TableCase) -> String {
@@ -123,12 +156,22 @@ impl Item for Table3 {
 
     fn findings(&self) -> Vec<Finding> {
         let mut out = Vec::new();
-        for (by_speed, what) in [(false, "rougher surfaces"), (true, "higher speeds")] {
+        type Pick = fn(&TableCase) -> Option<&wheelrail_lubrication::DampingLaw>;
+        let models: [(&str, Pick); 2] = [
+            ("wheelrail (solid-only damping)", |c| {
+                c.solid_only.curve.law.as_ref().ok()
+            }),
+            ("wheelrail (ehl damping)", |c| {
+                c.ehl.as_ref().ok().and_then(|d| d.curve.law.as_ref().ok())
+            }),
+        ];
+        for ((by_speed, what), (track, pick)) in
+            [(false, "rougher surfaces"), (true, "higher speeds")]
+                .into_iter()
+                .flat_map(|x| models.into_iter().map(move |m| (x, m)))
+        {
             let s = series(&self.cases, by_speed);
-            let laws: Vec<_> = s
-                .iter()
-                .filter_map(|c| c.solid_only.curve.law.as_ref().ok())
-                .collect();
+            let laws: Vec<_> = s.iter().filter_map(|c| pick(c)).collect();
             let complete = laws.len() == s.len();
             let c: Vec<f64> = laws.iter().map(|l| l.c).collect();
             let n: Vec<f64> = laws.iter().map(|l| l.n).collect();
@@ -136,7 +179,7 @@ impl Item for Table3 {
             out.push(Finding::new(
                 "Table 3",
                 format!("c and n increase and b decreases for {what}"),
-                "wheelrail (solid-only damping)",
+                track,
                 if complete {
                     Verdict::of(increasing(&c) && increasing(&n) && decreasing(&b))
                 } else {
@@ -212,6 +255,12 @@ impl Item for Table3 {
                 b_ours_n_s_per_m: d.map(|d| d.b),
                 b_paper_n_s_per_m: c.published.b,
                 r_squared_ours: q.map(|f| f.quality.r_squared),
+                c_ehl: ehl_law(c).map(|l| l.c),
+                n_ehl: ehl_law(c).map(|l| l.n),
+                b_ehl_n_s_per_m: ehl_law(c).map(|l| l.b),
+                r_squared_ehl: ehl_law(c)
+                    .and_then(|l| l.fit.as_ref())
+                    .map(|f| f.quality.r_squared),
                 paper_model: paper_model_text(c),
             }
         });
@@ -219,7 +268,7 @@ impl Item for Table3 {
             name,
             &ctx.program,
             &ctx.scenario_hash,
-            "Table 3, C_t = c z_a^n + b with z_a in m and C_t in N s/m; ours with solid-only damping",
+            "Table 3, C_t = c z_a^n + b with z_a in m and C_t in N s/m; ours with solid-only and with ehl damping",
             rows,
         )?;
         Ok(vec![(name.to_owned(), text)])
@@ -232,8 +281,9 @@ impl Item for Table3 {
         for c in &self.cases {
             let d = c.solid_only.curve.law.as_ref().ok();
             let p = &c.published;
+            let [ce, ne, be] = ehl_text(c);
             m.push_str(&format!(
-                "| {} | {} | {} | {:.4e} | {} | {:.4} | {} | {:.4e} | {} |\n",
+                "| {} | {} | {} | {:.4e} | {} | {:.4} | {} | {:.4e} | {ce} | {ne} | {be} | {} |\n",
                 p.speed.kmh(),
                 p.roughness.um(),
                 d.map_or("–".to_owned(), |d| format!("{:.3e}", d.c)),
@@ -252,6 +302,7 @@ impl Item for Table3 {
             .find(|c| c.published.speed == Speed::U200 && c.published.roughness == Roughness::S02)
             .and_then(|c| c.solid_only.curve.law.as_ref().ok())
             .map(|l| l.n);
+        m.push_str(&self.ehl_text());
         m.push_str(&format!(
             "\n\"ours\" is the `solid-only` model C_t = η_c (m K_a)^{{1/2}}: it rises with \
              deflection (n > 0, b > 0), where the paper's law falls (n < 0, b < 0). The `paper` \
@@ -281,6 +332,39 @@ impl Item for Table3 {
 }
 
 impl Table3 {
+    /// What the film adds: C_film/C_t at the static deflection for each medium-free case
+    /// (water), from the `ehl` damping along the curve.
+    fn ehl_text(&self) -> String {
+        let shares: Vec<String> = self
+            .cases
+            .iter()
+            .filter_map(|c| {
+                let d = c.ehl.as_ref().ok()?;
+                let delta = c.curve.equilibrium.static_deflection_m;
+                let i = c
+                    .curve
+                    .characteristic
+                    .curve
+                    .iter()
+                    .position(|p| p.deflection_m >= delta)
+                    .unwrap_or(c.curve.characteristic.curve.len() - 1);
+                let q = d.curve.points.get(i)?;
+                Some(format!(
+                    "{:.1e}",
+                    q.liquid_damping_n_s_per_m / q.damping_n_s_per_m
+                ))
+            })
+            .collect();
+        format!(
+            "\n\"ehl\" is C_t = C_a + C_film, the film's own quasi-static damping from the EHL \
+             solution on the fluid's share of the load (docs/model.md). With water the film adds \
+             little: C_film/C_t at the static deflection is {} for the seven cases, so the ehl \
+             law is close to the solid-only one. (With leaf juice and oil the film carries \
+             everything: Fig. 11.)\n",
+            shares.join(", ")
+        )
+    }
+
     fn orders_text(&self) -> String {
         match (self.liquid_median, self.paper_law_at_delta) {
             (Some(l), Some(p)) if p > 0.0 => format!(

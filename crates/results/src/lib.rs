@@ -1,5 +1,7 @@
-//! A run's results folder: every file written atomically, a manifest written last, one run at a
-//! time; and the run's tables (`results.json` and the CSV files).
+//! A results folder: every file written atomically, a manifest written last, one run at a time,
+//! no silent overwrite, no symlink followed; and CSV text with a provenance line. The folder
+//! knows nothing of what it holds: the command line writes a run's tables into it, the paper
+//! reproduction its tables and figures.
 //!
 //! * Each file is written to a temporary name in the folder and renamed into place, so a reader
 //!   never sees half a file, and a symlink in the folder is replaced, never followed.
@@ -10,16 +12,14 @@
 //! * A folder that already holds files is refused unless `force` is set; then the files the
 //!   previous manifest lists are removed first, and nothing else.
 
+#![warn(missing_docs)]
+
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
-
-use crate::error::SweepError;
-use crate::pipeline::RunResult;
-use crate::scenario::Scenario;
 
 /// The name of the manifest in a results folder.
 pub const MANIFEST: &str = "manifest.json";
@@ -139,7 +139,7 @@ pub struct ManifestEntry {
 pub struct Manifest {
     /// The program that wrote it.
     pub program: Program,
-    /// The scenario hash ([`Scenario::hash`]).
+    /// The hash of the scenario the folder's results come from.
     pub scenario_hash: String,
     /// When writing started (UTC, RFC 3339).
     pub started_utc: String,
@@ -175,6 +175,15 @@ impl OutputDir {
     ) -> Result<Self, OutputError> {
         fs::create_dir_all(path).map_err(io_err(path))?;
         let lock_path = path.join(LOCK);
+        if fs::symlink_metadata(&lock_path).is_ok_and(|m| !m.is_file()) {
+            return Err(OutputError::Io {
+                path: lock_path.display().to_string(),
+                source: std::io::Error::new(
+                    std::io::ErrorKind::InvalidInput,
+                    "the lock file is a symlink or not a plain file; remove it",
+                ),
+            });
+        }
         let lock = fs::OpenOptions::new()
             .create(true)
             .truncate(false)
@@ -224,6 +233,11 @@ impl OutputDir {
     /// The scenario hash the folder is written for.
     pub fn scenario_hash(&self) -> &str {
         &self.scenario_hash
+    }
+
+    /// The program that writes the folder.
+    pub fn program(&self) -> &Program {
+        &self.program
     }
 
     /// Writes `bytes` to `name` in the folder, atomically; returns the final path.
@@ -322,25 +336,38 @@ fn check_name(name: &str) -> Result<(), OutputError> {
     }
 }
 
-/// Removes the files the previous run's manifest lists, plain files only, and the manifest; a
-/// folder without a manifest loses nothing (its files are overwritten by name, or stay).
+/// Removes the previous run: first its manifest (so the folder is marked incomplete at once),
+/// then the plain files it listed, and the temporary files a killed run of this program left
+/// (`.tmp-<pid>.<name>`); nothing else. A folder without a manifest loses only those temporary
+/// files (its other files are overwritten by name, or stay).
 fn remove_previous_run(path: &Path) -> Result<(), OutputError> {
     let manifest_path = path.join(MANIFEST);
-    let Ok(text) = fs::read_to_string(&manifest_path) else {
-        return Ok(());
+    let listed: Vec<String> = fs::read_to_string(&manifest_path)
+        .ok()
+        .and_then(|t| serde_json::from_str::<Manifest>(&t).ok())
+        .map(|m| m.files.into_iter().map(|f| f.name).collect())
+        .unwrap_or_default();
+    if fs::symlink_metadata(&manifest_path).is_ok() {
+        fs::remove_file(&manifest_path).map_err(io_err(&manifest_path))?;
+    }
+    let stale_temporary = |name: &str| {
+        name.strip_prefix(".tmp-")
+            .and_then(|rest| rest.split_once('.'))
+            .is_some_and(|(pid, _)| !pid.is_empty() && pid.bytes().all(|b| b.is_ascii_digit()))
     };
-    if let Ok(m) = serde_json::from_str::<Manifest>(&text) {
-        for f in &m.files {
-            if check_name(&f.name).is_err() {
-                continue;
-            }
-            let p = path.join(&f.name);
-            if fs::symlink_metadata(&p).is_ok_and(|md| md.is_file()) {
-                fs::remove_file(&p).map_err(io_err(&p))?;
-            }
+    let temporaries = fs::read_dir(path)
+        .map_err(io_err(path))?
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| stale_temporary(n));
+    let listed = listed.into_iter().filter(|n| check_name(n).is_ok());
+    for name in listed.chain(temporaries).collect::<Vec<_>>() {
+        let p = path.join(&name);
+        if fs::symlink_metadata(&p).is_ok_and(|md| md.is_file()) {
+            fs::remove_file(&p).map_err(io_err(&p))?;
         }
     }
-    fs::remove_file(&manifest_path).map_err(io_err(&manifest_path))
+    Ok(())
 }
 
 /// Reads the manifest of a complete results folder and checks every file it lists (present, a
@@ -408,22 +435,6 @@ fn utc_now() -> String {
     )
 }
 
-/// A run as written to `results.json`: the results, or the error, per grid point.
-#[derive(Serialize)]
-struct ResultsFile<'a> {
-    program: &'a Program,
-    scenario_file: &'a str,
-    scenario_hash: &'a str,
-    runs: Vec<RunEntry<'a>>,
-}
-
-#[derive(Serialize)]
-#[serde(untagged)]
-enum RunEntry<'a> {
-    Ok(&'a RunResult),
-    Err { label: String, error: String },
-}
-
 /// The CSV text of `rows` under a provenance comment line (program, scenario hash, units), the
 /// header from the row type's field names.
 ///
@@ -452,317 +463,4 @@ pub fn csv_text<R: Serialize>(
         path: name.to_owned(),
         message: e.to_string(),
     })
-}
-
-#[derive(Serialize)]
-struct SummaryRow<'a> {
-    label: &'a str,
-    scenario_hash: &'a str,
-    sigma_um: f64,
-    speed_kmh: f64,
-    medium: &'a str,
-    excitation_ratio: f64,
-    damping_used: &'a str,
-    k_n_per_m_pow_alpha: f64,
-    alpha: f64,
-    stiffness_r_squared: f64,
-    c_n_s_per_m_pow_n_plus_1: Option<f64>,
-    n: Option<f64>,
-    b_n_s_per_m: Option<f64>,
-    static_deflection_m: f64,
-    natural_frequency_rad_s: f64,
-    beta_n: f64,
-    zeta1: Option<f64>,
-    zeta2: Option<f64>,
-    force_amplitude: f64,
-    jump_up_omega: Option<f64>,
-    jump_down_omega: Option<f64>,
-    peak_s1_up: Option<f64>,
-    peak_s1_down: Option<f64>,
-    notes: String,
-}
-
-#[derive(Serialize)]
-struct CurveRow<'a> {
-    scenario_hash: &'a str,
-    label: &'a str,
-    damping_model: &'a str,
-    deflection_m: f64,
-    force_n: f64,
-    film_thickness_m: f64,
-    fluid_load_ratio: f64,
-    asperity_stiffness_n_per_m: f64,
-    solid_damping_n_s_per_m: f64,
-    liquid_damping_n_s_per_m: f64,
-    damping_n_s_per_m: f64,
-}
-
-#[derive(Serialize)]
-struct FrcRow<'a> {
-    scenario_hash: &'a str,
-    label: &'a str,
-    sweep: &'a str,
-    omega: f64,
-    s0: Option<f64>,
-    s1: Option<f64>,
-    s2: Option<f64>,
-    contact_loss: bool,
-    settled: bool,
-    periods: u32,
-}
-
-#[derive(Serialize)]
-struct HbRow<'a> {
-    scenario_hash: &'a str,
-    label: &'a str,
-    segment: usize,
-    omega: f64,
-    s0: f64,
-    s1: f64,
-    s2: f64,
-    stable: bool,
-    floquet_max_abs: f64,
-}
-
-#[derive(Serialize)]
-struct FoldRow<'a> {
-    scenario_hash: &'a str,
-    label: &'a str,
-    omega: f64,
-    s1: f64,
-    kind: wheelrail_dynamics::FoldKind,
-}
-
-#[derive(Serialize)]
-struct BackboneRow<'a> {
-    scenario_hash: &'a str,
-    label: &'a str,
-    alpha: f64,
-    beta_n: f64,
-    z0: f64,
-    omega0_mms: Option<f64>,
-    omega0_numerical: Option<f64>,
-    outcome: &'a str,
-}
-
-/// Writes the tables of a run of `scenario` (from `scenario_file`) into `dir`: `results.json`,
-/// `summary.csv`, `characteristic.csv`, `backbone.csv`, and `frc.csv` (method `sweep`) or
-/// `hb_branch.csv` and `hb_folds.csv` (method `hb`).
-///
-/// # Errors
-/// [`OutputError`] for the first file that cannot be written.
-pub fn write_run_tables(
-    dir: &mut OutputDir,
-    scenario_file: &str,
-    scenario: &Scenario,
-    runs: &[Result<RunResult, SweepError>],
-) -> Result<(), OutputError> {
-    let hash = dir.scenario_hash.clone();
-    let program = dir.program.clone();
-    let labels: Vec<String> = match scenario.expand() {
-        Ok(s) => s.iter().map(Scenario::label).collect(),
-        Err(_) => vec![scenario.label()],
-    };
-    let results = ResultsFile {
-        program: &program,
-        scenario_file,
-        scenario_hash: &hash,
-        runs: runs
-            .iter()
-            .zip(labels.iter().chain(std::iter::repeat(&String::new())))
-            .map(|(r, label)| match r {
-                Ok(r) => RunEntry::Ok(r),
-                Err(e) => RunEntry::Err {
-                    label: label.clone(),
-                    error: e.to_string(),
-                },
-            })
-            .collect(),
-    };
-    let text = serde_json::to_string_pretty(&results).map_err(|e| OutputError::Serialise {
-        what: "results.json".to_owned(),
-        message: e.to_string(),
-    })?;
-    dir.write("results.json", (text + "\n").as_bytes())?;
-
-    let ok: Vec<&RunResult> = runs.iter().filter_map(|r| r.as_ref().ok()).collect();
-    let summary = csv_text(
-        "summary.csv",
-        &program,
-        &hash,
-        "units in the column names; zeta, F, Omega, S1 dimensionless",
-        ok.iter().map(|r| {
-            let ch = &r.chain.characteristic;
-            let fit = &ch.characteristic.stiffness_fit;
-            let law = r.chain.damping.curve.law.as_ref().ok();
-            let eq = &ch.equilibrium;
-            let frc = r.frc.as_ref();
-            let hb = r.hb.as_ref();
-            SummaryRow {
-                label: &r.label,
-                scenario_hash: &r.scenario_hash,
-                sigma_um: r.scenario.surface.sigma_um,
-                speed_kmh: r.scenario.operation.speed_kmh,
-                medium: r.scenario.operation.medium.label(),
-                excitation_ratio: r.scenario.excitation.excitation_ratio,
-                damping_used: r.chain.damping_used(),
-                k_n_per_m_pow_alpha: fit.k.value,
-                alpha: fit.alpha.value,
-                stiffness_r_squared: fit.quality.r_squared,
-                c_n_s_per_m_pow_n_plus_1: law.map(|d| d.c),
-                n: law.map(|d| d.n),
-                b_n_s_per_m: law.map(|d| d.b),
-                static_deflection_m: eq.static_deflection_m,
-                natural_frequency_rad_s: eq.natural_frequency_rad_s,
-                beta_n: eq.beta_n,
-                zeta1: r.chain.damping.zeta1,
-                zeta2: r.chain.damping.zeta2,
-                force_amplitude: eq.force_amplitude,
-                jump_up_omega: frc
-                    .and_then(|f| f.sweep.jump_up_omega)
-                    .or(hb.and_then(|h| h.jump_up_omega)),
-                jump_down_omega: frc
-                    .and_then(|f| f.sweep.jump_down_omega)
-                    .or(hb.and_then(|h| h.jump_down_omega)),
-                peak_s1_up: frc.and_then(|f| f.peak_up.map(|p| p.s1)),
-                peak_s1_down: frc.and_then(|f| f.peak_down.map(|p| p.s1)),
-                notes: r.chain.notes.join("; "),
-            }
-        }),
-    )?;
-    dir.write("summary.csv", &summary)?;
-
-    let rows = ok.iter().flat_map(|r| {
-        std::iter::once(&r.chain.damping)
-            .chain(r.chain.scenario_damping.as_ref())
-            .flat_map(move |d| {
-                r.chain
-                    .characteristic
-                    .characteristic
-                    .curve
-                    .iter()
-                    .zip(&d.curve.points)
-                    .map(move |(p, q)| CurveRow {
-                        scenario_hash: &r.scenario_hash,
-                        label: &r.label,
-                        damping_model: d.model_name(),
-                        deflection_m: p.deflection_m,
-                        force_n: p.force_n,
-                        film_thickness_m: p.film_thickness_m,
-                        fluid_load_ratio: p.fluid_load_ratio,
-                        asperity_stiffness_n_per_m: p.asperity_stiffness_n_per_m,
-                        solid_damping_n_s_per_m: q.solid_damping_n_s_per_m,
-                        liquid_damping_n_s_per_m: q.liquid_damping_n_s_per_m,
-                        damping_n_s_per_m: q.damping_n_s_per_m,
-                    })
-            })
-    });
-    let text = csv_text(
-        "characteristic.csv",
-        &program,
-        &hash,
-        "units in the column names",
-        rows,
-    )?;
-    dir.write("characteristic.csv", &text)?;
-
-    if ok.iter().any(|r| r.frc.is_some()) {
-        let rows = ok.iter().flat_map(|r| {
-            r.frc.iter().flat_map(move |f| {
-                [("up", &f.sweep.up), ("down", &f.sweep.down)]
-                    .into_iter()
-                    .flat_map(move |(sweep, pts)| {
-                        pts.iter().map(move |p| FrcRow {
-                            scenario_hash: &r.scenario_hash,
-                            label: &r.label,
-                            sweep,
-                            omega: p.omega,
-                            s0: p.s0,
-                            s1: p.s1,
-                            s2: p.s2,
-                            contact_loss: p.contact_loss,
-                            settled: p.settled,
-                            periods: p.periods,
-                        })
-                    })
-            })
-        });
-        let text = csv_text(
-            "frc.csv",
-            &program,
-            &hash,
-            "Omega, S0, S1, S2 dimensionless (Omega = omega/omega_s, S = z/delta)",
-            rows,
-        )?;
-        dir.write("frc.csv", &text)?;
-    }
-
-    if ok.iter().any(|r| r.hb.is_some()) {
-        let rows = ok.iter().flat_map(|r| {
-            r.hb.iter().flat_map(move |h| {
-                h.branch.iter().map(move |p| HbRow {
-                    scenario_hash: &r.scenario_hash,
-                    label: &r.label,
-                    segment: p.segment,
-                    omega: p.omega,
-                    s0: p.s0,
-                    s1: p.s1,
-                    s2: p.s2,
-                    stable: p.stable,
-                    floquet_max_abs: p.floquet_max_abs,
-                })
-            })
-        });
-        let text = csv_text(
-            "hb_branch.csv",
-            &program,
-            &hash,
-            "Omega, S0, S1, S2 and the Floquet multiplier modulus dimensionless",
-            rows,
-        )?;
-        dir.write("hb_branch.csv", &text)?;
-        let rows = ok.iter().flat_map(|r| {
-            r.hb.iter().flat_map(move |h| {
-                h.folds.iter().map(move |f| FoldRow {
-                    scenario_hash: &r.scenario_hash,
-                    label: &r.label,
-                    omega: f.omega,
-                    s1: f.s1,
-                    kind: f.kind,
-                })
-            })
-        });
-        let text = csv_text(
-            "hb_folds.csv",
-            &program,
-            &hash,
-            "Omega and S1 dimensionless",
-            rows,
-        )?;
-        dir.write("hb_folds.csv", &text)?;
-    }
-
-    let rows = ok.iter().flat_map(|r| {
-        r.backbone.iter().flat_map(move |b| {
-            b.points.iter().map(move |p| BackboneRow {
-                scenario_hash: &r.scenario_hash,
-                label: &r.label,
-                alpha: b.alpha,
-                beta_n: b.beta_n,
-                z0: p.z0,
-                omega0_mms: p.omega0_mms,
-                omega0_numerical: p.omega0_numerical,
-                outcome: p.outcome,
-            })
-        })
-    });
-    let text = csv_text(
-        "backbone.csv",
-        &program,
-        &hash,
-        "Z0 and Omega0 dimensionless",
-        rows,
-    )?;
-    dir.write("backbone.csv", &text)?;
-    Ok(())
 }

@@ -4,7 +4,7 @@
 use std::fs;
 use std::path::PathBuf;
 
-use wheelrail_sweep::outputs::{MANIFEST, OutputDir, OutputError, Program, read_manifest};
+use wheelrail_results::{MANIFEST, OutputDir, OutputError, Program, read_manifest};
 
 /// A fresh, empty directory under the system temp dir, removed on drop.
 struct Temp(PathBuf);
