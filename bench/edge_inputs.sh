@@ -237,8 +237,8 @@ CONTACT_REALS="sigma-um asperity-density-per-m2 asperity-radius-um speed-kmh whe
 contact-length-m nominal-area-m2 wheel-youngs-modulus-pa wheel-poisson-ratio rail-youngs-modulus-pa
 rail-poisson-ratio wheel-mass-kg axle-load-t"
 SYSTEM_REALS="suspension-stiffness-n-per-m suspension-damping-n-s-per-m contact-loss-factor c n b
-window-low-factor window-high-factor damping-n-min damping-n-max fit-min-r-squared
-fit-max-relative-error excitation-ratio"
+window-low-factor window-high-factor damping-window-low-factor damping-window-high-factor
+damping-n-min damping-n-max fit-min-r-squared fit-max-relative-error excitation-ratio"
 REALS=(1e-320 1e308 -1 0 nan inf -inf 1e-300 -1e308 5e-324 1e309 x "" 1e6 0.5)
 PAPER="--alpha 4.076 --damping-index=-0.2204 --zeta1=-0.03766 --zeta2 0.04312"
 
@@ -458,7 +458,8 @@ run_case "$G" loadshare --suspension-stiffness-n-per-m 1
 run_case "$G" frc $PAPER --force 0.00703 --method hb --points 5
 run_case "$G" backbone --alpha 4.076 --z0-max 10
 run_case "$G" frc $PAPER --force 0.00703 --omega-max 1e308
-N=$((N + 1)); printf '%s\n[grid]\nspeed_kmh = [200, 1e-300, 1e300]\n' "$Q" >"$WORK/s$N.toml"
+# oil over the whole load window: its film is not passive near M = 1, so that point fails
+N=$((N + 1)); printf '[characteristic]\ndamping_window_low_factor = 0.1\ndamping_window_high_factor = 3\n%s\n[grid]\nmedium = ["water", "oil"]\n' "$Q" >"$WORK/s$N.toml"
 run_sh "$G" "a grid with failed points: each failed label and error listed" "DIR=\$WORK/o$N; \$T \"\$BIN\" run \"\$WORK/s$N.toml\" --quiet --out \"\$DIR\" >\"\$WORK/out\" 2>\"\$ERR\"; RC=\$?; check grid \"\$DIR\" \"\$ERR\" >\"\$WORK/gridcheck\" || { VERDICT=unclear; NOTE=\"\$(cat \$WORK/gridcheck)\"; }"
 run_case "$G" frc --alpha 4.076 --damping-index -2.204e-1 --zeta1 -0.03766 --zeta2 0.04312 --force 0.00703 --points 5
 

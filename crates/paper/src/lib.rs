@@ -7,9 +7,9 @@
 //!   plus the film's own); the printed `paper` model is shown beside it in Table 3 and Fig. 6.
 //!
 //! Each table or figure is one module of [`items`] behind the [`Item`] trait (its figures,
-//! findings, CSV tables and report section) and one line of [`ITEMS`]. The computations several
-//! items share (the characterisations of the published cases, track B's chains) are computed
-//! once, in [`Inputs`]. Results are keyed by typed ids ([`Roughness`], [`Speed`], [`Track`],
+//! findings, CSV tables and report section) and one line of the `items!` list that declares
+//! [`ItemId`] and [`ITEMS`]. The computations several items share (the characterisations of the
+//! published cases, track B's chains) are computed once, in [`Inputs`]. Results are keyed by typed ids ([`Roughness`], [`Speed`], [`Track`],
 //! [`CaseKey`], [`ItemId`]); every number in the report is computed.
 
 use std::collections::BTreeMap;
@@ -31,7 +31,7 @@ pub use cases::{
 };
 pub use error::PaperError;
 pub use finding::{Finding, Verdict};
-pub use items::{Item, ItemId, TableContext};
+pub use items::{ITEMS, Item, ItemId, TableContext};
 pub use published::{Fig8Spectrum, PUBLISHED_JSON, Published, PublishedCase};
 
 /// How much to compute.
@@ -44,20 +44,6 @@ pub struct ReproduceSettings {
 /// How an item is computed from the shared inputs.
 pub type Compute = fn(&Inputs) -> Result<Box<dyn Item>, PaperError>;
 
-/// Every table and figure, in the report's order: one line each.
-pub const ITEMS: &[Compute] = &[
-    items::fig04::compute,
-    items::table2::compute,
-    items::table3::compute,
-    items::fig05::compute,
-    items::fig06::compute,
-    items::fig07::compute,
-    items::fig08::compute,
-    items::fig09::compute,
-    items::fig10::compute,
-    items::fig11::compute,
-    items::cusp::compute,
-];
 
 /// Everything the reproduction computed.
 pub struct Reproduction {

@@ -1,71 +1,55 @@
 //! The paper's tables and figures, one module each, behind one trait.
 //!
 //! To add a figure: write a module with a `compute(&Inputs) -> Result<Box<dyn Item>, PaperError>`
-//! and an `impl Item` for its result, add its `pub mod` line and `ItemId` variant here, and one
-//! line to [`ITEMS`](crate::ITEMS).
+//! and an `impl Item` for its result, and add its one line to the `items!` list below (its
+//! [`ItemId`] variant, module, report name and description; the line's place is the report's
+//! order).
 
 use wheelrail_plot::Figure;
 use wheelrail_results::{OutputError, Program};
 
 use crate::finding::Finding;
 
-pub mod cusp;
-pub mod fig04;
-pub mod fig05;
-pub mod fig06;
-pub mod fig07;
-pub mod fig08;
-pub mod fig09;
-pub mod fig10;
-pub mod fig11;
 pub mod response;
-pub mod table2;
-pub mod table3;
 
-/// Which table or figure of the paper an item reproduces.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
-pub enum ItemId {
-    /// Fig. 4: load ratios against speed.
-    Fig4,
-    /// Table 2: the stiffness law.
-    Table2,
-    /// Table 3: the damping law.
-    Table3,
-    /// Fig. 5: force against deflection.
-    Fig5,
-    /// Fig. 6: damping against deflection.
-    Fig6,
-    /// Fig. 7: natural frequency against amplitude.
-    Fig7,
-    /// Fig. 8: spectra.
-    Fig8,
-    /// Fig. 9: frequency response at four speeds.
-    Fig9,
-    /// Fig. 10: frequency response at four excitation ratios.
-    Fig10,
-    /// Fig. 11: frequency response of the media.
-    Fig11,
-    /// Beyond the paper's figures: the cusp of bistability.
-    Cusp,
+/// Declares every item once: its module, its [`ItemId`] variant with its report name and
+/// description, and its place in [`ITEMS`](crate::ITEMS) (the report's order).
+macro_rules! items {
+    ($($id:ident => $module:ident, $name:literal, $what:literal;)*) => {
+        $(pub mod $module;)*
+
+        /// Which table or figure of the paper an item reproduces.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
+        pub enum ItemId {
+            $(#[doc = concat!($name, ": ", $what, ".")] $id,)*
+        }
+
+        impl ItemId {
+            /// The name the report and the findings use.
+            pub fn name(self) -> &'static str {
+                match self {
+                    $(ItemId::$id => $name,)*
+                }
+            }
+        }
+
+        /// Every table and figure, in the report's order.
+        pub const ITEMS: &[crate::Compute] = &[$($module::compute,)*];
+    };
 }
 
-impl ItemId {
-    /// The name the report and the findings use.
-    pub fn name(self) -> &'static str {
-        match self {
-            ItemId::Fig4 => "Fig. 4",
-            ItemId::Table2 => "Table 2",
-            ItemId::Table3 => "Table 3",
-            ItemId::Fig5 => "Fig. 5",
-            ItemId::Fig6 => "Fig. 6",
-            ItemId::Fig7 => "Fig. 7",
-            ItemId::Fig8 => "Fig. 8",
-            ItemId::Fig9 => "Fig. 9",
-            ItemId::Fig10 => "Fig. 10",
-            ItemId::Fig11 => "Fig. 11",
-            ItemId::Cusp => "Cusp",
-        }
-    }
+items! {
+    Fig4 => fig04, "Fig. 4", "load ratios against speed";
+    Table2 => table2, "Table 2", "the stiffness law";
+    Table3 => table3, "Table 3", "the damping law";
+    Fig5 => fig05, "Fig. 5", "force against deflection";
+    Fig6 => fig06, "Fig. 6", "damping against deflection";
+    Fig7 => fig07, "Fig. 7", "natural frequency against amplitude";
+    Fig8 => fig08, "Fig. 8", "spectra";
+    Fig9 => fig09, "Fig. 9", "frequency response at four speeds";
+    Fig10 => fig10, "Fig. 10", "frequency response at four excitation ratios";
+    Fig11 => fig11, "Fig. 11", "frequency response of the media";
+    Cusp => cusp, "Cusp", "beyond the paper's figures, the cusp of bistability";
 }
 
 /// What the CSV files of an item are stamped with.

@@ -276,7 +276,7 @@ impl Item for Table3 {
 
     fn section(&self) -> String {
         let mut m = String::from(
-            "## Table 3 — damping law C_t = c z_a^n + b (`fig06_damping.svg`, `table3_damping.csv`)\n\n| u (km/h) | σ (µm) | c ours | c paper | n ours | n paper | b ours (N·s/m) | b paper (N·s/m) | paper damping model |\n|---|---|---|---|---|---|---|---|---|\n",
+            "## Table 3 — damping law C_t = c z_a^n + b (`fig06_damping.svg`, `table3_damping.csv`)\n\n| u (km/h) | σ (µm) | c ours | c paper | n ours | n paper | b ours (N·s/m) | b paper (N·s/m) | c ehl | n ehl | b ehl (N·s/m) | paper damping model |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
         );
         for c in &self.cases {
             let d = c.solid_only.curve.law.as_ref().ok();
@@ -307,11 +307,11 @@ impl Item for Table3 {
             "\n\"ours\" is the `solid-only` model C_t = η_c (m K_a)^{{1/2}}: it rises with \
              deflection (n > 0, b > 0), where the paper's law falls (n < 0, b < 0). The `paper` \
              model, Eqs. 14–17 as printed, is dominated by the liquid term (3/5)(A_n − A_a)³/A_a · \
-             μ0/(πh³), {} with A_n = {} m² ({}){}, which no c z^n + b with n ∈ [{}, {}] (MODEL.md \
-             §4.3) follows. The reproduction widens that range to [{}, {}], because MODEL.md's \
-             range excludes the solid-only law at σ = 0.2 µm, which wants n = {}; the last column \
-             shows what the wider range finds for the printed model. The paper's damping cannot \
-             be reproduced from its printed equations and inputs.\n",
+             μ0/(πh³), {} with A_n = {} m² ({}){}, which no c z^n + b with n ∈ [{}, {}] follows. \
+             That range is wheelrail's default (docs/model.md §4.3), wider than MODEL.md §4.3's \
+             [−3, 3], which excludes the solid-only law at σ = 0.2 µm, which wants n = {}; the \
+             last column shows what the wider range finds for the printed model. The paper's \
+             damping cannot be reproduced from its printed equations and inputs.\n",
             self.liquid_median
                 .map_or("not computed".to_owned(), |v| format!("≈ {v:.0e} N·s/m")),
             self.nominal_area_m2,
@@ -323,8 +323,6 @@ impl Item for Table3 {
             },
             spec.n_min,
             spec.n_max,
-            TRACK_B_DAMPING_N_RANGE.0,
-            TRACK_B_DAMPING_N_RANGE.1,
             smooth_n.map_or("–".to_owned(), |n| format!("{n:.2}")),
         ));
         m
