@@ -11,8 +11,8 @@
 //! The cases come from a seeded SplitMix64 generator: the seed is `PROPTEST_RNG_SEED` (set by
 //! `.cargo/config.toml`, so every run draws the same cases) mixed with the test's name. The cli
 //! crate has no `proptest` dev-dependency, hence the small generator. `WHEELRAIL_FUZZ_CASES=5000`
-//! sets the number of cases of each test (defaults: 300 argument vectors, 150 scenario files);
-//! `WHEELRAIL_FUZZ_TIMEOUT_S` the timeout. A failure lists every failing case with its index and
+//! sets the number of cases of each test (defaults: 1500 argument vectors and 500 scenario files,
+//! about 40 s on two cores); `WHEELRAIL_FUZZ_TIMEOUT_S` the timeout. A failure lists every failing case with its index and
 //! the exact command; the scenario files of failing cases are kept under
 //! `target/tmp/wheelrail-fuzz-failures/`.
 
@@ -941,7 +941,7 @@ fn random_argument_vectors_of_every_subcommand_exit_cleanly() {
         );
     }
     let shipped = shipped_scenarios();
-    let n = cases(300);
+    let n = cases(1500);
     let mut failures = Vec::new();
     let mut tally = Vec::new();
     for case in 0..n {
@@ -1492,7 +1492,7 @@ fn random_and_mutated_scenario_files_exit_cleanly() {
     let mut rng = Rng::for_test(test);
     let shipped = shipped_scenarios();
     let keys = known_keys();
-    let n = cases(150);
+    let n = cases(500);
     let mut failures = Vec::new();
     let mut tally = Vec::new();
     for case in 0..n {

@@ -44,7 +44,6 @@ pub struct ReproduceSettings {
 /// How an item is computed from the shared inputs.
 pub type Compute = fn(&Inputs) -> Result<Box<dyn Item>, PaperError>;
 
-
 /// Everything the reproduction computed.
 pub struct Reproduction {
     /// The shared inputs.
