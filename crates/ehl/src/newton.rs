@@ -3,7 +3,8 @@
 //! The cavitation condition is the complementarity P_i ≥ 0, −r_i ≥ 0, P_i r_i = 0, written as
 //! φ_i = min(c P_i, −r_i/σ) = 0 with σ the flux scale of the problem and c large; each iteration uses the
 //! generalised Jacobian of φ (row P_i = 0 where c P_i < −r_i/σ, the Reynolds row elsewhere), a
-//! backtracking line search on |φ|² and a projection onto P ≥ 0.
+//! backtracking line search on |φ|² and a projection onto P ≥ 0. After each factorisation, chord
+//! steps reuse it for as long as every full step halves max |φ|.
 
 use serde::{Deserialize, Serialize};
 
@@ -53,8 +54,10 @@ pub(crate) struct State {
 /// Iterations and residuals of a Newton solve.
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize)]
 pub struct NewtonReport {
-    /// Jacobian factorisations.
+    /// Jacobian factorisations (each followed by a damped Newton step).
     pub iterations: u32,
+    /// Chord steps: full steps that reused the last factorisation.
+    pub chord_steps: u32,
     /// max |φ_i|: the Reynolds rows over the flux scale σ (cavitated rows: P_i).
     pub reynolds_residual: f64,
     /// |ΔX Σ P − F|/F (0 when H00 is imposed).
@@ -111,6 +114,14 @@ const PRESSURE_FLOOR: f64 = 1e-14;
 
 /// Safety factor on the round-off floor (the rows sum a few dozen terms of size max g).
 const ROUNDOFF_FACTOR: f64 = 100.0;
+
+/// A chord step (the last factorisation reused) is kept only if it cuts the merit |φ|² + load²
+/// to this fraction (max |φ| by about half): on 1001 nodes a factorisation costs as much as
+/// a dozen chord steps, so slower contraction pays for a new one.
+const CHORD_MERIT_RATIO: f64 = 0.25;
+
+/// Chord steps after one factorisation, at most.
+const MAX_CHORD_STEPS: u32 = 30;
 
 /// max |φ|, the load residual and the merit |φ|² + load² at an evaluated state; updates the
 /// cavitated set to the NCP's choice when `update` is set.
@@ -183,11 +194,13 @@ pub(crate) fn solve(
     report.reynolds_residual = worst;
     report.load_residual = load_res;
     let mut floor = roundoff_floor(&ws.fields, sigma);
-    for _ in 0..settings.max_iterations {
-        if worst <= settings.tolerance.max(floor)
+    let converged = |worst: f64, load_res: f64, step: f64, floor: f64| {
+        worst <= settings.tolerance.max(floor)
             && load_res <= settings.tolerance
-            && report.step <= 100.0 * settings.tolerance
-        {
+            && step <= 100.0 * settings.tolerance
+    };
+    for _ in 0..settings.max_iterations {
+        if converged(worst, load_res, report.step, floor) {
             return Ok(report);
         }
         report.iterations += 1;
@@ -206,17 +219,7 @@ pub(crate) fn solve(
         if ws.lu.factor().is_err() {
             return Err(report);
         }
-        for i in 1..n - 1 {
-            ws.delta[i - 1] = if state.cav[i] {
-                -state.p[i]
-            } else {
-                -ws.fields.res[i - 1]
-            };
-        }
-        if let Closure::Load { target } = closure {
-            ws.delta[m] = -(sys.load_integral(&state.p) - target) / target;
-        }
-        ws.lu.solve(&mut ws.delta[..dim]);
+        newton_direction(sys, state, closure, ws, dim);
         if ws.delta[..dim].iter().any(|d| !d.is_finite()) {
             return Err(report);
         }
@@ -280,12 +283,86 @@ pub(crate) fn solve(
         report.reynolds_residual = worst;
         report.load_residual = load_res;
         floor = roundoff_floor(&ws.fields, sigma);
+        // chord steps: reuse the factorisation while each full step contracts fast (a change
+        // of the cavitated set makes the reused rows inexact, which the contraction test
+        // catches); otherwise factor afresh
+        let mut chords = 0;
+        while chords < MAX_CHORD_STEPS && !converged(worst, load_res, report.step, floor) {
+            newton_direction(sys, state, closure, ws, dim);
+            if ws.delta[..dim].iter().any(|d| !d.is_finite()) {
+                break;
+            }
+            ws.trial_p[0] = 0.0;
+            ws.trial_p[n - 1] = 0.0;
+            for i in 1..n - 1 {
+                ws.trial_p[i] = (state.p[i] + ws.delta[i - 1]).max(0.0);
+            }
+            let h00 = if with_h00 {
+                state.h00 + ws.delta[m]
+            } else {
+                state.h00
+            };
+            sys.evaluate(&ws.trial_p, h00, squeeze, &mut ws.trial);
+            let hmin = ws.trial.min_film();
+            if !(hmin.is_finite() && hmin > 0.0) {
+                break;
+            }
+            let s = flux_scale(sys, &ws.trial, squeeze);
+            let (_, _, tm) = measure(
+                sys,
+                &ws.trial_p,
+                &ws.trial,
+                s,
+                closure,
+                &mut state.cav,
+                false,
+            );
+            // (a NaN merit fails this too)
+            if tm.is_nan() || tm > CHORD_MERIT_RATIO * merit {
+                break;
+            }
+            report.step = (1..n - 1)
+                .map(|i| (ws.trial_p[i] - state.p[i]).abs())
+                .fold(0.0, f64::max);
+            state.p.copy_from_slice(&ws.trial_p);
+            state.h00 = h00;
+            std::mem::swap(&mut ws.fields, &mut ws.trial);
+            sigma = flux_scale(sys, &ws.fields, squeeze);
+            (worst, load_res, merit) = measure(
+                sys,
+                &state.p,
+                &ws.fields,
+                sigma,
+                closure,
+                &mut state.cav,
+                true,
+            );
+            report.reynolds_residual = worst;
+            report.load_residual = load_res;
+            floor = roundoff_floor(&ws.fields, sigma);
+            report.chord_steps += 1;
+            chords += 1;
+        }
     }
-    if worst <= settings.tolerance.max(floor)
-        && load_res <= settings.tolerance
-        && report.step <= 100.0 * settings.tolerance
-    {
+    if converged(worst, load_res, report.step, floor) {
         return Ok(report);
     }
     Err(report)
+}
+
+/// The Newton direction at `state` with the current factorisation, into `ws.delta[..dim]`:
+/// −φ on the Reynolds rows (−P on the cavitated ones) and the load row.
+fn newton_direction(sys: &System, state: &State, closure: Closure, ws: &mut Workspace, dim: usize) {
+    let n = sys.nodes();
+    for i in 1..n - 1 {
+        ws.delta[i - 1] = if state.cav[i] {
+            -state.p[i]
+        } else {
+            -ws.fields.res[i - 1]
+        };
+    }
+    if let Closure::Load { target } = closure {
+        ws.delta[n - 2] = -(sys.load_integral(&state.p) - target) / target;
+    }
+    ws.lu.solve(&mut ws.delta[..dim]);
 }
