@@ -35,7 +35,7 @@ pub enum FitError {
     /// A data value is NaN or infinite.
     #[error("{field}[{index}] = {value} is not finite")]
     NonFinite {
-        /// `"x"` or `"y"`.
+        /// `"x"` or `"y"`; `"residual"` or `"jacobian"` in a model fit.
         field: &'static str,
         /// Index of the first offending value.
         index: usize,
@@ -89,6 +89,13 @@ pub enum FitError {
         iterations: u64,
         /// Euclidean norm of the residual vector at the last accepted point.
         residual_norm: f64,
+    },
+
+    /// The residual function of a model fit ([`crate::fit_model`]) failed.
+    #[error("the model failed: {reason}")]
+    Model {
+        /// Its one-line reason.
+        reason: String,
     },
 
     /// The design (or the Jacobian at the optimum) is numerically singular: the parameters are

@@ -72,6 +72,7 @@
 mod data;
 mod error;
 mod linalg;
+mod model_fit;
 pub mod nls;
 mod offset_power_law;
 mod power_law;
@@ -79,6 +80,7 @@ pub mod prec;
 mod stats;
 
 pub use error::FitError;
+pub use model_fit::{Identifiability, ModelFit, fit_model, identifiability};
 pub use nls::{NlsSettings, SolverDiagnostics, Termination};
 pub use offset_power_law::{
     BRENT, OffsetPowerLawFit, OffsetPowerLawSettings, ProfileDiagnostics, fit_offset_power_law,

@@ -4,5 +4,6 @@
 mod common;
 
 mod errors;
+mod model_fit;
 mod offset_power_law;
 mod power_law;
