@@ -51,6 +51,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     (
         "wheelrail-cli",
         &[
+            "wheelrail-paper",
             "wheelrail-results",
             "wheelrail-sweep",
             "wheelrail-figures",

@@ -723,6 +723,10 @@ fn subcommands() -> Vec<String> {
 
 /// A value for `f` of subcommand `sub`; `dir` is the case's scratch folder.
 fn value_of(rng: &mut Rng, sub: &str, f: &FlagSpec, dir: &Path) -> String {
+    // a calibration start is a few hundred chains: few starts, or a refused count
+    if sub == "calibrate" && f.flag == "starts" {
+        return (*rng.pick(&["1", "2", "0", "4097", "-1", "x", "1e3", ""])).to_owned();
+    }
     match &f.kind {
         ArgKind::Real => real_text(rng, f.typical),
         ArgKind::Count(max) => {
@@ -826,6 +830,9 @@ fn argv(rng: &mut Rng, sub: &str, specs: &[FlagSpec], dir: &Path) -> Vec<String>
         1 => a.push("stray".to_owned()),
         2 => a.insert(1, "-x".to_owned()),
         _ => {}
+    }
+    if sub == "calibrate" && !a.iter().any(|x| x.starts_with("--starts")) {
+        a.push("--starts=1".to_owned());
     }
     if sub == "run" {
         if rng.chance(4, 5) {
@@ -945,7 +952,12 @@ fn random_argument_vectors_of_every_subcommand_exit_cleanly() {
     let mut failures = Vec::new();
     let mut tally = Vec::new();
     for case in 0..n {
-        let (sub, s) = rng.pick(&specs);
+        let mut pick = rng.pick(&specs);
+        // a calibration takes seconds even with one start: one case in eight that draw it
+        while pick.0 == "calibrate" && !rng.chance(1, 8) {
+            pick = rng.pick(&specs);
+        }
+        let (sub, s) = pick;
         let dir = scratch(test);
         prepare(&mut rng, &dir, &shipped);
         let args = argv(&mut rng, sub, s, &dir);

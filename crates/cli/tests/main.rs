@@ -592,3 +592,82 @@ fn cusp_json_and_errors() {
         "unexpected",
     );
 }
+
+/// `calibrate --json` gives the best parameters, every Table 2 case's α and k there, the cost,
+/// the singular values and a verdict per target; `characterize` with the printed parameters
+/// (full precision, as JSON writes them) gives the same α to 1e-9.
+#[test]
+fn calibrate_json_reproduces_through_characterize() {
+    let c = json(&[
+        "calibrate",
+        "--targets",
+        "table2",
+        "--params",
+        "eta,beta,length",
+        "--starts",
+        "2",
+        "--json",
+    ]);
+    let params = c["params"].as_array().expect("params");
+    assert_eq!(params.len(), 3);
+    assert_eq!(c["targets"].as_array().expect("targets").len(), 7);
+    assert!(c["cost"].as_f64().expect("cost") <= c["cost_at_base"].as_f64().expect("base cost"));
+    assert_eq!(
+        c["identifiability"]["singular_values"]
+            .as_array()
+            .expect("singular values")
+            .len(),
+        3
+    );
+    // 14 values (α and log10 k of 7 cases) and the roughness trend
+    assert_eq!(c["verdicts"].as_array().expect("verdicts").len(), 15);
+    let value = |i: usize| params[i]["value"].as_f64().expect("value").to_string();
+    let t = &c["targets"][2];
+    let alpha = t["alpha_calibrated"].as_f64().expect("alpha");
+    let ch = json(&[
+        "characterize",
+        "--json",
+        "--sigma-um",
+        &t["sigma_um"].as_f64().expect("sigma").to_string(),
+        "--speed-kmh",
+        &t["speed_kmh"].as_f64().expect("speed").to_string(),
+        "--asperity-density-per-m2",
+        &value(0),
+        "--asperity-radius-um",
+        &value(1),
+        "--contact-length-m",
+        &value(2),
+    ]);
+    let again = ch["stiffness_fit"]["alpha"]["value"]
+        .as_f64()
+        .expect("alpha");
+    assert!((again - alpha).abs() < 1e-9, "{again} against {alpha}");
+}
+
+#[test]
+fn calibrate_refuses_bad_lists_by_flag() {
+    for (args, needle) in [
+        (
+            &["calibrate", "--params", "eta,gamma"][..],
+            "--params: unknown parameter 'gamma'",
+        ),
+        (
+            &["calibrate", "--targets", "table9"][..],
+            "--targets: unknown target set 'table9'",
+        ),
+        (
+            &["calibrate", "--starts", "0"][..],
+            "--starts 0: must lie in 1..=4096",
+        ),
+        (
+            &["calibrate", "--params", "eta,eta"][..],
+            "'eta' is given twice",
+        ),
+    ] {
+        let o = wheelrail(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let e = stderr(&o);
+        assert!(e.contains(needle), "{args:?}: {e}");
+        assert_eq!(e.lines().count(), 1, "{e}");
+    }
+}

@@ -161,6 +161,7 @@ pub struct Identifiability {
     pub unconstrained: Vec<Vec<f64>>,
     /// Per parameter, the 95 % Student-t half-width t · s · sqrt((JᵀJ)⁻¹)_jj with
     /// s² = cost/(m − p); `None` when J is rank-deficient at `rcond` or m ≤ p.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub ci95_half_width: Option<Vec<f64>>,
 }
 

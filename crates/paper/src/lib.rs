@@ -19,6 +19,7 @@ use serde::Serialize;
 use wheelrail_plot::Figure;
 use wheelrail_results::{OutputDir, OutputError, Program};
 
+pub mod calibration;
 mod cases;
 mod error;
 mod finding;

@@ -33,6 +33,13 @@ pub enum SweepError {
         /// The key.
         key: &'static str,
     },
+    /// A calibration found no optimum: every start failed (the first start's reason), or the
+    /// optimum could not be re-evaluated.
+    #[error("calibration failed: {reason}")]
+    Calibration {
+        /// The one-line reason.
+        reason: String,
+    },
     /// A value the scenario needs is missing.
     #[error("{key} is missing: {reason}")]
     MissingScenarioValue {

@@ -56,6 +56,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod calibrate;
 pub mod ehl;
 mod error;
 pub mod limits;
