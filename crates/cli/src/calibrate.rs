@@ -31,7 +31,7 @@ pub struct CalibrateArgs {
     )]
     targets: Vec<String>,
     /// Parameters to vary, comma-separated: eta (m⁻², box 1e9–1e12, log), beta (µm, 5–300,
-    /// log), length (m, 1e-3–0.1, log), loss-factor (–, 1e-3–0.5, log), z0-load (N, 1e3–1e5,
+    /// log), length (m, 1e-3–0.1, log), loss-factor (–, 1e-3–0.5, log), z0-load (N, 1e3–1e4,
     /// log), window-low (× W_s, 0.02–0.5), window-high (× W_s, 1.5–10).
     #[arg(
         long,

@@ -83,7 +83,7 @@ impl Param {
             Param::Beta => (5.0, 300.0, true),
             Param::Length => (1e-3, 0.1, true),
             Param::LossFactor => (1e-3, 0.5, true),
-            Param::Z0Load => (1e3, 1e5, true),
+            Param::Z0Load => (1e3, 1e4, true),
             Param::WindowLow => (0.02, 0.5, false),
             Param::WindowHigh => (1.5, 10.0, false),
         }
@@ -300,7 +300,8 @@ pub struct Verdict {
     pub residual: f64,
     /// |residual| within half a unit of the paper's last printed digit.
     pub reached: bool,
-    /// Why not, in one sentence with its number; empty when reached.
+    /// Why not, in one sentence with its number (empty when reached); for the roughness trend,
+    /// the evidence either way.
     pub reason: String,
 }
 
@@ -337,6 +338,10 @@ pub struct RoughnessTrend {
     pub sampled: usize,
     /// The largest α(σ_max) − α(σ_min) over them.
     pub max_rise: f64,
+    /// The parameter values (the keys' units) where it is reached.
+    pub max_rise_at: Vec<f64>,
+    /// α at each σ there.
+    pub max_rise_alpha: Vec<f64>,
     /// How many of them have α increasing at every step of σ.
     pub rising_everywhere: usize,
 }
@@ -713,7 +718,7 @@ pub fn calibrate(
 
     let names = ev.residual_names();
     let conflicts = conflicts(&jac, &names);
-    let trend = roughness_trend(&ev, &initial, &laws);
+    let trend = roughness_trend(&ev, &initial, &x_best, &laws);
     let targets_out: Vec<TargetResult> = targets
         .iter()
         .zip(&laws)
@@ -752,16 +757,26 @@ fn x_jacobian(
     let r0 = f(x)?;
     let mut cols = Vec::with_capacity(x.len());
     for j in 0..x.len() {
-        let mut q = x.to_vec();
+        // forward, or backward where the forward step leaves the region where the chain
+        // solves (an optimum on the edge of the fit-quality gate, say)
         let h = step * x[j].abs().max(1.0);
-        q[j] += h;
-        let r = f(&q)?;
-        cols.push(
-            r.iter()
-                .zip(&r0)
-                .map(|(a, b)| (a - b) / h)
-                .collect::<Vec<_>>(),
-        );
+        let mut col = None;
+        for signed in [h, -h] {
+            let mut q = x.to_vec();
+            q[j] += signed;
+            if let Ok(r) = f(&q) {
+                col = Some(
+                    r.iter()
+                        .zip(&r0)
+                        .map(|(a, b)| (a - b) / signed)
+                        .collect::<Vec<_>>(),
+                );
+                break;
+            }
+        }
+        cols.push(col.ok_or_else(|| {
+            format!("the Jacobian at the optimum: the chain fails on both sides of parameter {j}")
+        })?);
     }
     Ok((0..r0.len())
         .map(|i| cols.iter().map(|c| c[i]).collect())
@@ -797,6 +812,7 @@ fn conflicts(jac: &[Vec<f64>], names: &[String]) -> Vec<Conflict> {
 fn roughness_trend(
     ev: &Evaluator<'_>,
     initial: &[Vec<f64>],
+    x_best: &[f64],
     best_laws: &[(f64, f64)],
 ) -> Option<RoughnessTrend> {
     let t0 = ev.targets.iter().max_by_key(|t| {
@@ -806,30 +822,41 @@ fn roughness_trend(
             .count()
     })?;
     let mut idx: Vec<usize> = (0..ev.targets.len())
-        .filter(|&i| same(ev.targets[i].speed_kmh, t0.speed_kmh) && ev.targets[i].medium == t0.medium)
+        .filter(|&i| {
+            same(ev.targets[i].speed_kmh, t0.speed_kmh) && ev.targets[i].medium == t0.medium
+        })
         .collect();
     if idx.len() < 2 {
         return None;
     }
     idx.sort_by(|&a, &b| ev.targets[a].sigma_um.total_cmp(&ev.targets[b].sigma_um));
-    let mut series: Vec<Vec<f64>> = initial
+    let alphas = |l: &[(f64, f64)]| -> Vec<f64> { idx.iter().map(|&i| l[i].0).collect() };
+    let mut series: Vec<(Vec<f64>, &[f64])> = initial
         .par_iter()
-        .filter_map(|x| ev.laws(x).ok())
-        .map(|l| idx.iter().map(|&i| l[i].0).collect())
+        .filter_map(|x| ev.laws(x).ok().map(|l| (alphas(&l), x.as_slice())))
         .collect();
-    series.push(idx.iter().map(|&i| best_laws[i].0).collect());
-    let max_rise = series
+    series.push((alphas(best_laws), x_best));
+    let rise = |a: &[f64]| a[a.len() - 1] - a[0];
+    let (max_a, max_x) = series
         .iter()
-        .map(|a| a[a.len() - 1] - a[0])
-        .fold(f64::NEG_INFINITY, f64::max);
+        .max_by(|p, q| rise(&p.0).total_cmp(&rise(&q.0)))?;
+    let max_rise = rise(max_a);
+    let max_rise_at = ev
+        .free
+        .iter()
+        .zip(*max_x)
+        .map(|(f, &x)| f.param.value_at(x))
+        .collect();
     let rising = series
         .iter()
-        .filter(|a| a.windows(2).all(|w| w[1] > w[0]))
+        .filter(|(a, _)| a.windows(2).all(|w| w[1] > w[0]))
         .count();
     Some(RoughnessTrend {
         sigma_um: idx.iter().map(|&i| ev.targets[i].sigma_um).collect(),
         sampled: series.len(),
         max_rise,
+        max_rise_at,
+        max_rise_alpha: max_a.clone(),
         rising_everywhere: rising,
     })
 }
@@ -911,6 +938,12 @@ fn verdicts(
         };
         if let Some(pr) = paper_rise.filter(|p| *p > 0.0) {
             let reached = tr.rising_everywhere > 0;
+            let at: Vec<String> = tr.max_rise_at.iter().map(|v| format!("{v:.4e}")).collect();
+            let alphas: Vec<String> = tr
+                .max_rise_alpha
+                .iter()
+                .map(|a| format!("{a:.3}"))
+                .collect();
             out.push(Verdict {
                 target: format!(
                     "alpha rises with roughness ({} to {} um)",
@@ -921,15 +954,16 @@ fn verdicts(
                 calibrated: tr.max_rise,
                 residual: tr.max_rise - pr,
                 reached,
-                reason: if reached {
-                    String::new()
-                } else {
-                    format!(
-                        "at none of the {} points sampled in the box does alpha rise at every \
-                         step of sigma; the largest alpha(sigma_max) - alpha(sigma_min) is {:+.3}",
-                        tr.sampled, tr.max_rise
-                    )
-                },
+                reason: format!(
+                    "alpha rises at every step of sigma at {} of the {} points sampled in the box; \
+                     the largest alpha(sigma_max) - alpha(sigma_min), {:+.3}, is at ({}), where \
+                     alpha = {}",
+                    tr.rising_everywhere,
+                    tr.sampled,
+                    tr.max_rise,
+                    at.join(", "),
+                    alphas.join(", ")
+                ),
             });
         }
     }
