@@ -2,6 +2,7 @@
 //! freshness of `docs/reproduction.md`, and the crate graph of `docs/architecture.md`.
 
 mod architecture;
+mod calibration_fresh;
 mod pipeline;
 mod reproduction_fresh;
 mod snapshots;

@@ -8,6 +8,8 @@
 //! * `cargo xtask ehl-table`: regenerates the EHL film's dynamic-stiffness table that the `ehl`
 //!   damping model interpolates (`crates/ehl/data/approach_table.json`, with its grid, solver
 //!   settings and crate version); a test of the ehl crate regenerates entries and compares.
+//! * `cargo xtask calibrate`: regenerates track C's calibration
+//!   (`crates/paper/data/calibration.json`); a test reruns its best start and compares.
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -40,12 +42,16 @@ enum Task {
     },
     /// Regenerate crates/ehl/data/approach_table.json (the EHL dynamic-stiffness table).
     EhlTable,
+    /// Regenerate crates/paper/data/calibration.json (track C's calibration: Table 2, η, β, L
+    /// and the z0 load, 64 starts from the MODEL.md defaults).
+    Calibrate,
 }
 
 fn main() -> ExitCode {
     let result = match Cli::parse().command {
         Task::Reproduce { out, quick } => reproduce_into(&out, quick),
         Task::EhlTable => ehl_table(),
+        Task::Calibrate => calibrate(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -167,6 +173,27 @@ fn ehl_table() -> Result<()> {
         "wrote {} ({} points, {:.1} s)",
         path.display(),
         table.approach_storage.len(),
+        start.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+fn calibrate() -> Result<()> {
+    use wheelrail_paper::calibration::{TRACK_C_STARTS, compute_committed};
+    let start = Instant::now();
+    let published = wheelrail_paper::Published::load()?;
+    let program = Program::new(git_revision());
+    let who = format!("{} ({})", program.name, program.git_revision);
+    let (_, committed) = compute_committed(&published, &who, TRACK_C_STARTS, 0)?;
+    let path = root().join("crates/paper/data/calibration.json");
+    fs::write(&path, serde_json::to_string_pretty(&committed)? + "\n")
+        .with_context(|| format!("writing {}", path.display()))?;
+    eprintln!(
+        "wrote {} (cost {:.6e}, best start {} of {}, {:.1} s)",
+        path.display(),
+        committed.cost,
+        committed.best_start,
+        committed.starts,
         start.elapsed().as_secs_f64()
     );
     Ok(())

@@ -3,7 +3,10 @@
 //! reach.
 
 use wheelrail_lubrication::MediumPreset;
-use wheelrail_sweep::calibrate::Target;
+use wheelrail_sweep::calibrate::{
+    Calibration, CalibrationSettings, Mode, Param, Target, calibrate,
+};
+use wheelrail_sweep::{Scenario, SweepError};
 
 use crate::cases::{Roughness, Speed};
 use crate::published::Published;
@@ -98,4 +101,124 @@ pub fn targets(published: &Published, sets: &[TargetSet]) -> Vec<Target> {
 
 fn case_label(r: Roughness, s: Speed) -> String {
     format!("{} um, {} km/h", r.um(), s.kmh())
+}
+
+/// The calibration that track C of the reproduction reads (`data/calibration.json`, written by
+/// `cargo xtask calibrate`): Table 2's targets, η, β, L and the z0 load free, one shared surface,
+/// from the MODEL.md defaults.
+pub const COMMITTED_JSON: &str = include_str!("../data/calibration.json");
+
+/// The parameters track C calibrates.
+pub const TRACK_C_PARAMS: [Param; 4] = [Param::Eta, Param::Beta, Param::Length, Param::Z0Load];
+
+/// Starts of the committed calibration.
+pub const TRACK_C_STARTS: usize = 64;
+
+/// What `cargo xtask calibrate` records: enough to rerun the best start alone, and the numbers
+/// the report quotes.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Committed {
+    /// The program that computed it.
+    pub program: String,
+    /// The parameters' command-line names, in order.
+    pub params: Vec<String>,
+    /// Their calibrated values (the keys' units).
+    pub values: Vec<f64>,
+    /// The starts and the Halton offset.
+    pub starts: usize,
+    /// The Halton offset of the start set.
+    pub seed: u64,
+    /// The index of the best start (0: the defaults).
+    pub best_start: usize,
+    /// The cost there and at the defaults.
+    pub cost: f64,
+    /// The cost at the MODEL.md defaults.
+    pub cost_at_base: f64,
+    /// Starts that failed (infeasible or not converged).
+    pub failed_starts: usize,
+    /// The singular values of the Jacobian at the optimum.
+    pub singular_values: Vec<f64>,
+    /// Points of the box evaluated for the roughness trend, those where α rises at every step,
+    /// and the largest α(0.5 µm) − α(0.2 µm) with the α there.
+    pub trend: (usize, usize, f64, Vec<f64>),
+}
+
+/// The settings of the committed calibration with `starts` starts from Halton offset `seed`.
+pub fn track_c_settings(starts: usize, seed: u64) -> CalibrationSettings {
+    CalibrationSettings {
+        starts,
+        seed,
+        ..CalibrationSettings::default()
+    }
+}
+
+/// Runs the committed calibration (what `cargo xtask calibrate` writes).
+///
+/// # Errors
+/// The calibration's.
+pub fn compute_committed(
+    published: &Published,
+    program: &str,
+    starts: usize,
+    seed: u64,
+) -> Result<(Calibration, Committed), SweepError> {
+    let c = calibrate(
+        &Scenario::default(),
+        &targets(published, &[TargetSet::Table2]),
+        &TRACK_C_PARAMS,
+        Mode::Shared,
+        &track_c_settings(starts, seed),
+    )?;
+    let best_start = c
+        .starts
+        .iter()
+        .filter_map(|s| s.cost.map(|v| (s.index, v)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map_or(0, |(i, _)| i);
+    let trend = c
+        .roughness_trend
+        .as_ref()
+        .map_or((0, 0, f64::NAN, Vec::new()), |t| {
+            (
+                t.sampled,
+                t.rising_everywhere,
+                t.max_rise,
+                t.max_rise_alpha.clone(),
+            )
+        });
+    let committed = Committed {
+        program: program.to_owned(),
+        params: TRACK_C_PARAMS.iter().map(|p| p.name().to_owned()).collect(),
+        values: c.params.iter().map(|p| p.value).collect(),
+        starts,
+        seed,
+        best_start,
+        cost: c.cost,
+        cost_at_base: c.cost_at_base.unwrap_or(f64::NAN),
+        failed_starts: c.starts.iter().filter(|s| s.error.is_some()).count(),
+        singular_values: c.identifiability.singular_values.clone(),
+        trend,
+    };
+    Ok((c, committed))
+}
+
+/// The committed calibration.
+///
+/// # Errors
+/// [`crate::PaperError::CommittedCalibration`] when the file does not parse.
+pub fn committed() -> Result<Committed, crate::PaperError> {
+    serde_json::from_str(COMMITTED_JSON).map_err(|e| crate::PaperError::CommittedCalibration {
+        message: e.to_string(),
+    })
+}
+
+/// `base` with the committed calibration's values.
+pub fn calibrated_scenario(base: &Scenario, c: &Committed) -> Scenario {
+    let mut s = base.clone();
+    for (name, &v) in c.params.iter().zip(&c.values) {
+        if let Ok(p) = name.parse::<Param>() {
+            p.set(&mut s, v);
+        }
+    }
+    s
 }

@@ -12,6 +12,13 @@ pub enum PaperError {
         /// What is wrong.
         message: String,
     },
+    /// The committed calibration (crates/paper/data/calibration.json) does not parse: rerun
+    /// `cargo xtask calibrate`.
+    #[error("the committed calibration (crates/paper/data/calibration.json): {message}")]
+    CommittedCalibration {
+        /// What is wrong.
+        message: String,
+    },
     /// A computation of the pipeline failed.
     #[error(transparent)]
     Pipeline(#[from] SweepError),
