@@ -3,7 +3,7 @@
 use thiserror::Error;
 use wheelrail_validate::{InvalidCount, InvalidValue};
 
-use crate::types::{HbFailure, HbPoint, Stop};
+use crate::types::{BasinFailure, HbFailure, HbPoint, Stop};
 
 /// Everything that can go wrong in `wheelrail-dynamics`.
 ///
@@ -72,6 +72,17 @@ pub enum DynamicsError {
         step: f64,
         /// The last point computed successfully (`None` when the failure is at the start).
         last_good: Option<Box<HbPoint>>,
+    },
+    /// A basin computation could not set up its attractors (no stable periodic response, a fixed
+    /// point of the stroboscopic map not refined, no capture disc).
+    #[error("basins at omega = {omega}, force = {force}: {reason:?}")]
+    Basins {
+        /// What went wrong.
+        reason: BasinFailure,
+        /// Forcing frequency `Ω`.
+        omega: f64,
+        /// Forcing amplitude `F`.
+        force: f64,
     },
 }
 

@@ -266,6 +266,7 @@
 #![warn(missing_docs)]
 
 mod backbone;
+mod basins;
 mod error;
 mod fastmath;
 mod harmonics;
@@ -279,6 +280,10 @@ mod types;
 pub use backbone::{
     BackbonePoint, BackboneSettings, FreeVibration, FreeVibrationOutcome, free_vibration,
     omega0_mms, omega0_mms_beta, taylor_backbone,
+};
+pub use basins::{
+    Attractor, BasinBox, BasinDiagnostics, BasinSettings, Basins, Fraction, GRID_MAX, Label,
+    SAMPLES_MAX, Sampling, SmallestKick, Stroboscopic, basin_attractors, basins,
 };
 pub use error::{DynamicsError, Result};
 pub use harmonics::{Harmonics, Spectrum, spectrum};
@@ -296,4 +301,4 @@ pub use steady::{
     steady_state_spectrum,
 };
 pub use sweep::{Jump, SweepPoint, SweepResult, SweepSettings, sweep};
-pub use types::{Direction, FailureReason, HbFailure, HbPoint, JumpKind, Stop};
+pub use types::{BasinFailure, Direction, FailureReason, HbFailure, HbPoint, JumpKind, Stop};

@@ -131,3 +131,20 @@ pub enum HbFailure {
     /// `hb_cusp`: the fold curve returned to `force_max` without turning in `F`, or reached `F ≤ 0`.
     CuspNotFound,
 }
+
+/// What stopped a basin computation (in [`crate::DynamicsError::Basins`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum BasinFailure {
+    /// Harmonic balance found no periodic solution at `Ω` that stays in contact.
+    NoPeriodicResponse,
+    /// No harmonic-balance solution at `Ω` is stable, so no state can be classified.
+    NoStableResponse,
+    /// Newton on the stroboscopic map did not converge from a harmonic-balance point (or its orbit
+    /// lost contact).
+    FixedPointNotRefined,
+    /// No capture disc around a stable fixed point passed the invariance check (the linearised map
+    /// does not contract in the adapted norm, or the nonlinearity dominates at every radius tried).
+    NoCaptureDisc,
+}

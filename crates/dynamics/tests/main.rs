@@ -4,6 +4,7 @@
 mod common;
 
 mod backbone;
+mod basins;
 mod hb;
 mod integrators;
 mod models;
