@@ -49,8 +49,10 @@ fn step_rates(c: &mut Criterion) {
         b.iter_batched(
             starts,
             |s| {
-                let out: Vec<Option<State>> =
-                    s.iter().map(|&x| map.advance(black_box(x), PERIODS)).collect();
+                let out: Vec<Option<State>> = s
+                    .iter()
+                    .map(|&x| map.advance(black_box(x), PERIODS))
+                    .collect();
                 assert!(out.iter().all(Option::is_some));
                 black_box(out)
             },

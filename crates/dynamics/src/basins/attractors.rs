@@ -225,7 +225,10 @@ pub(crate) fn adapted_basis(m: &[[f64; 2]; 2]) -> ([[f64; 2]; 2], f64) {
         Some(b) if frobenius(&w) * frobenius(&b) <= BASIS_CONDITION_MAX => {
             // scale B so that the adapted norm has the size of the Euclidean one
             let s = frobenius(&w) / std::f64::consts::SQRT_2;
-            ([[b[0][0] * s, b[0][1] * s], [b[1][0] * s, b[1][1] * s]], rho)
+            (
+                [[b[0][0] * s, b[0][1] * s], [b[1][0] * s, b[1][1] * s]],
+                rho,
+            )
         }
         _ => {
             // spectral norm = the largest singular value
@@ -291,7 +294,11 @@ pub(crate) fn find<M: SecondDerivatives>(
             .ok_or_else(|| fail(BasinFailure::FixedPointNotRefined, omega, force))?;
         let (mut vmin, mut vmax) = (f64::INFINITY, f64::NEG_INFINITY);
         for i in 0..256 {
-            let s = orbit_state(&p.coefficients, omega, std::f64::consts::TAU * i as f64 / 256.0);
+            let s = orbit_state(
+                &p.coefficients,
+                omega,
+                std::f64::consts::TAU * i as f64 / 256.0,
+            );
             vmin = vmin.min(s.v);
             vmax = vmax.max(s.v);
         }

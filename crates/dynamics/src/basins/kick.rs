@@ -135,7 +135,9 @@ impl<M: Oscillator + Sync> Search<'_, '_, '_, M> {
 
     fn bisect(&mut self, brackets: &mut [Bracket], steps: u32) {
         for _ in 0..steps {
-            let live: Vec<usize> = (0..brackets.len()).filter(|&i| !brackets[i].frozen).collect();
+            let live: Vec<usize> = (0..brackets.len())
+                .filter(|&i| !brackets[i].frozen)
+                .collect();
             if live.is_empty() {
                 return;
             }

@@ -11,7 +11,7 @@ mod sample;
 mod stroboscopic;
 
 use serde::{Deserialize, Serialize};
-use wheelrail_validate::{at_least, at_most, finite, non_negative, positive};
+use wheelrail_validate::{at_least, at_most, finite, positive};
 
 use crate::error::{DynamicsError, Result};
 use crate::hb::{HbSettings, SecondDerivatives};
@@ -65,8 +65,18 @@ impl Sampling {
     pub fn validate(&self) -> Result<()> {
         match *self {
             Sampling::Grid { n } => {
-                at_least("grid", u64::from(n), 2, "a grid needs at least 2 points per axis")?;
-                at_most("grid", u64::from(n), u64::from(GRID_MAX), "at most 1024 per axis")?;
+                at_least(
+                    "grid",
+                    u64::from(n),
+                    2,
+                    "a grid needs at least 2 points per axis",
+                )?;
+                at_most(
+                    "grid",
+                    u64::from(n),
+                    u64::from(GRID_MAX),
+                    "at most 1024 per axis",
+                )?;
             }
             Sampling::Sobol { samples, .. } => {
                 at_least("samples", u64::from(samples), 1, "need at least one state")?;
@@ -179,7 +189,12 @@ impl BasinSettings {
             1 << 16,
             "at most 65536 steps per period",
         )?;
-        at_least("max_periods", u64::from(self.max_periods), 1, "need at least one period")?;
+        at_least(
+            "max_periods",
+            u64::from(self.max_periods),
+            1,
+            "need at least one period",
+        )?;
         at_most(
             "max_periods",
             u64::from(self.max_periods),
@@ -201,16 +216,36 @@ impl BasinSettings {
                 reason: "must be at least 1 (the box holds the largest orbit)",
             });
         }
-        at_least("kick_phases", u64::from(self.kick_phases), 1, "need at least one phase")?;
+        at_least(
+            "kick_phases",
+            u64::from(self.kick_phases),
+            1,
+            "need at least one phase",
+        )?;
         at_most(
             "kick_phases",
             u64::from(self.kick_phases),
             u64::from(self.steps_per_period),
             "at most one phase per RK4 step",
         )?;
-        at_least("kick_ladder", u64::from(self.kick_ladder), 2, "need at least two rungs")?;
-        at_most("kick_ladder", u64::from(self.kick_ladder), 64, "at most 64 rungs")?;
-        at_most("kick_bisections", u64::from(self.kick_bisections), 60, "at most 60 bisections")?;
+        at_least(
+            "kick_ladder",
+            u64::from(self.kick_ladder),
+            2,
+            "need at least two rungs",
+        )?;
+        at_most(
+            "kick_ladder",
+            u64::from(self.kick_ladder),
+            64,
+            "at most 64 rungs",
+        )?;
+        at_most(
+            "kick_bisections",
+            u64::from(self.kick_bisections),
+            60,
+            "at most 60 bisections",
+        )?;
         Ok(())
     }
 }
@@ -378,9 +413,9 @@ fn states_of(sampling: Sampling, b: &BasinBox) -> Vec<State> {
 /// threads.
 ///
 /// # Errors
-/// [`DynamicsError::InvalidInput`] / [`DynamicsError::InvalidCount`] for `force` not finite and
-/// > 0, `omega` not finite and > 0, invalid settings, sampling or box (checked before anything is
-/// allocated); [`DynamicsError::HarmonicBalance`] when the branch cannot be traced;
+/// [`DynamicsError::InvalidInput`] / [`DynamicsError::InvalidCount`] for a `force` or `omega`
+/// that is not finite and positive, invalid settings, sampling or box (checked before anything
+/// is allocated); [`DynamicsError::HarmonicBalance`] when the branch cannot be traced;
 /// [`DynamicsError::Basins`] when there is no stable response to classify to or a fixed point
 /// cannot be refined.
 pub fn basins<M: SecondDerivatives + Sync>(
@@ -455,7 +490,6 @@ pub fn basin_attractors<M: SecondDerivatives>(
 ) -> Result<Vec<Attractor>> {
     positive("force", force)?;
     positive("omega", omega)?;
-    non_negative("force", force)?;
     settings.validate()?;
     Ok(attractors::find(model, force, omega, settings)?.0)
 }

@@ -76,8 +76,16 @@ pub(crate) fn wilson95(k: u64, n: u64) -> [f64; 2] {
     let centre = (p + z2 / (2.0 * nf)) / denom;
     let half = z * (p * (1.0 - p) / nf + z2 / (4.0 * nf * nf)).sqrt() / denom;
     // the ends are exactly 0 and 1 at k = 0 and k = n (the closed form, without rounding)
-    let lo = if k == 0 { 0.0 } else { (centre - half).max(0.0) };
-    let hi = if k >= n { 1.0 } else { (centre + half).min(1.0) };
+    let lo = if k == 0 {
+        0.0
+    } else {
+        (centre - half).max(0.0)
+    };
+    let hi = if k >= n {
+        1.0
+    } else {
+        (centre + half).min(1.0)
+    };
     [lo, hi]
 }
 
@@ -122,7 +130,10 @@ mod tests {
         // 1.959964·√(0.025 + 3.841459/400)/1.3841459 = 0.26341, so [0.23659, 0.76341]; k = 0:
         // the upper end is z²/(n + z²) = 3.841459/13.841459 = 0.27753.
         let [lo, hi] = wilson95(5, 10);
-        assert!((lo - 0.23659).abs() < 1e-5 && (hi - 0.76341).abs() < 1e-5, "{lo} {hi}");
+        assert!(
+            (lo - 0.23659).abs() < 1e-5 && (hi - 0.76341).abs() < 1e-5,
+            "{lo} {hi}"
+        );
         let [lo, hi] = wilson95(0, 10);
         assert!(lo.abs() < 1e-15 && (hi - 0.27753).abs() < 1e-5, "{hi}");
     }

@@ -171,7 +171,7 @@ impl<'a, M: Oscillator> Stroboscopic<'a, M> {
             }
             for l in 0..LANES {
                 z[l] = zf[l] - c6 * ((b1[l] + b2[l]) + b3[l]);
-                v[l] = v[l] - h6 * ((b1[l] + b4[l]) + 2.0 * (b2[l] + b3[l]));
+                v[l] -= h6 * ((b1[l] + b4[l]) + 2.0 * (b2[l] + b3[l]));
             }
         }
         c.z = z;
