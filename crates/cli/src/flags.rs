@@ -26,6 +26,8 @@ pub enum Cmd {
     Cusp,
     /// `wheelrail ehl`.
     Ehl,
+    /// `wheelrail basins`.
+    Basins,
 }
 
 /// The value a flag takes.
@@ -62,12 +64,14 @@ pub struct Flag {
     pub chain: bool,
 }
 
-use Cmd::{Backbone, Characterize, Cusp, Ehl, Frc, Loadshare};
-const CONTACT: &[Cmd] = &[Loadshare, Characterize, Frc, Cusp];
+use Cmd::{Backbone, Basins, Characterize, Cusp, Ehl, Frc, Loadshare};
+const CONTACT: &[Cmd] = &[Loadshare, Characterize, Frc, Cusp, Basins];
 /// The smooth contact of `wheelrail ehl`: no surface, no vehicle but the static load.
-const FILM: &[Cmd] = &[Loadshare, Characterize, Frc, Cusp, Ehl];
-const SYSTEM: &[Cmd] = &[Characterize, Frc, Cusp];
+const FILM: &[Cmd] = &[Loadshare, Characterize, Frc, Cusp, Ehl, Basins];
+const SYSTEM: &[Cmd] = &[Characterize, Frc, Cusp, Basins];
 const RESPONSE: &[Cmd] = &[Frc, Cusp];
+/// The equation of motion: the responses and their basins.
+const MODEL: &[Cmd] = &[Frc, Cusp, Basins];
 
 fn media() -> Vec<&'static str> {
     MediumPreset::ALL.iter().map(|m| m.name()).collect()
@@ -141,7 +145,7 @@ pub const FLAGS: &[Flag] = &[
     row("characteristic.fit_max_relative_error", "fit-max-relative-error", "–", "the largest relative error a fitted law may make at a curve point", Kind::Real, SYSTEM),
     row("excitation.excitation_ratio", "excitation-ratio", "–", "excitation ratio F_n = F_e/(m g)", Kind::Real, SYSTEM),
     Flag { chain: false, ..row("dynamics.method", "method", "–", "frequency response by time-integration sweeps or by harmonic balance", Kind::Name(methods), &[Frc]) },
-    Flag { chain: false, ..row("dynamics.model", "model", "–", "equation of motion: taylor (the paper's Eq. 22) or full (un-truncated power law with contact loss)", Kind::Name(models), RESPONSE) },
+    Flag { chain: false, ..row("dynamics.model", "model", "–", "equation of motion: taylor (the paper's Eq. 22) or full (un-truncated power law with contact loss)", Kind::Name(models), MODEL) },
     Flag { chain: false, ..row("dynamics.omega_min", "omega-min", "–", "lowest dimensionless forcing frequency Ω = ω/ω_s", Kind::Real, RESPONSE) },
     Flag { chain: false, ..row("dynamics.omega_max", "omega-max", "–", "highest Ω", Kind::Real, RESPONSE) },
     Flag { chain: false, only_with: Some(("dynamics.method", "sweep")), ..row("dynamics.points", "points", "–", "number of sweep points (Ω equally spaced, both ends included)", Kind::Count(limits::SWEEP_POINTS), &[Frc]) },
@@ -262,7 +266,7 @@ macro_rules! subcommand_marker {
     )+};
 }
 subcommand_marker!(LoadshareCmd => Loadshare, CharacterizeCmd => Characterize,
-    BackboneCmd => Backbone, FrcCmd => Frc, CuspCmd => Cusp, EhlCmd => Ehl);
+    BackboneCmd => Backbone, FrcCmd => Frc, CuspCmd => Cusp, EhlCmd => Ehl, BasinsCmd => Basins);
 
 impl<C: Subcommand> clap::FromArgMatches for ScenarioFlags<C> {
     fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {

@@ -67,6 +67,27 @@ pub fn oscillator<C: Subcommand>(
     flags: &ScenarioFlags<C>,
     scenario: &Scenario,
 ) -> Result<(OscillatorSpec, &'static str, Option<f64>), Failure> {
+    oscillator_and_scales(a, force, flags, scenario).map(|(o, s, f, _)| (o, s, f))
+}
+
+/// The length and time scales of the chain's oscillator: the static deflection δ (m) and the
+/// natural frequency ω_s (rad/s), so `z = δ Z` and `dz/dt = δ ω_s Z'`.
+#[derive(Clone, Copy, Debug)]
+pub struct Scales {
+    /// δ (m).
+    pub static_deflection_m: f64,
+    /// ω_s (rad/s).
+    pub natural_frequency_rad_s: f64,
+}
+
+/// As [`oscillator`], with the chain's scales (`None` in the dimensionless mode).
+#[allow(clippy::type_complexity)]
+pub fn oscillator_and_scales<C: Subcommand>(
+    a: &DimensionlessArgs,
+    force: Option<Option<f64>>,
+    flags: &ScenarioFlags<C>,
+    scenario: &Scenario,
+) -> Result<(OscillatorSpec, &'static str, Option<f64>, Option<Scales>), Failure> {
     let mut given = vec![
         ("--alpha", a.alpha),
         ("--damping-index", a.damping_index),
@@ -92,7 +113,16 @@ pub fn oscillator<C: Subcommand>(
         let c = curve(&problem).map_err(fail)?;
         let d = c.damping(&problem, &problem.damping).map_err(fail)?;
         let osc = OscillatorSpec::of(&c, &d, problem.dynamics.beta_n_rule).map_err(fail)?;
-        return Ok((osc, "chain", Some(c.equilibrium.force_per_excitation_ratio)));
+        let scales = Scales {
+            static_deflection_m: c.equilibrium.static_deflection_m,
+            natural_frequency_rad_s: c.equilibrium.natural_frequency_rad_s,
+        };
+        return Ok((
+            osc,
+            "chain",
+            Some(c.equilibrium.force_per_excitation_ratio),
+            Some(scales),
+        ));
     }
     let mut values = Vec::with_capacity(given.len());
     for (flag, v) in &given {
@@ -120,6 +150,7 @@ pub fn oscillator<C: Subcommand>(
             force: values.get(4).copied().unwrap_or(0.0),
         },
         "dimensionless",
+        None,
         None,
     ))
 }

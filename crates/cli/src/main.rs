@@ -7,6 +7,7 @@
 //! flags are one table (`flags.rs`): each names its scenario key, unit and help.
 
 mod backbone;
+mod basins;
 mod characterize;
 mod cusp;
 mod ehl;
@@ -47,6 +48,9 @@ enum Command {
     /// The EHL film of the smooth line contact and its dynamic stiffness (issue 11): from Moes'
     /// groups or the physical contact.
     Ehl(ehl::EhlArgs),
+    /// Basins of attraction at one Ω: which response an initial state reaches, the basin-stability
+    /// fractions with 95 % intervals, and the smallest velocity kick that tips the small response.
+    Basins(basins::BasinsArgs),
     /// Runs a scenario file (or its grid) through the whole chain and writes results.json, CSV
     /// tables and plots, with a manifest.
     Run(run::RunArgs),
@@ -64,6 +68,7 @@ fn main() -> ExitCode {
         Command::Frc(a) => frc::run(&a),
         Command::Cusp(a) => cusp::run(&a),
         Command::Ehl(a) => ehl::run(&a),
+        Command::Basins(a) => basins::run(&a),
         Command::Run(a) => run::run(&a),
     };
     match result {

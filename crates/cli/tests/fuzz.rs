@@ -258,6 +258,11 @@ const NULLABLE: &[&str] = &[
     "n",
     "b",
     "force_per_excitation",
+    "smallest_kick",
+    "saddle_distance",
+    "saddle_dv",
+    "dv_m_per_s",
+    "saddle_dv_m_per_s",
 ];
 
 /// The grid lists are `null` when not given.
@@ -604,6 +609,7 @@ const TYPICAL: &[(&str, f64)] = &[
     ("zeta1", -0.03766),
     ("zeta2", 0.04312),
     ("force", 0.00703),
+    ("omega", 0.93),
     ("beta-n", 1.0),
     ("zeta-suspension", 0.01),
     ("moes-m", 10.0),
@@ -726,8 +732,14 @@ fn value_of(rng: &mut Rng, sub: &str, f: &FlagSpec, dir: &Path) -> String {
     match &f.kind {
         ArgKind::Real => real_text(rng, f.typical),
         ArgKind::Count(max) => {
-            // a sweep of 10001 points takes seconds: only the cheap counts go to their limit
-            let cheap = !(sub == "frc" && f.flag == "points");
+            // a sweep of 10001 points or a basin grid of 1024² states takes long: only the
+            // cheap counts go to their limit
+            let costly = (sub == "frc" && f.flag == "points")
+                || (sub == "basins" && (f.flag == "grid" || f.flag == "samples"));
+            let cheap = !costly;
+            if sub == "basins" && costly && rng.chance(1, 2) {
+                return format!("{}", rng.range(0, 24));
+            }
             if sub == "frc" && f.flag == "points" && rng.chance(1, 2) {
                 return format!("{}", rng.range(2, 15));
             }
@@ -776,6 +788,7 @@ fn argv(rng: &mut Rng, sub: &str, specs: &[FlagSpec], dir: &Path) -> Vec<String>
     // the dimensionless mode of frc, cusp and backbone, most of the time
     let dimensionless: &[&str] = match sub {
         "frc" => &["alpha", "damping-index", "zeta1", "zeta2", "force"],
+        "basins" => &["alpha", "damping-index", "zeta1", "zeta2", "force", "omega"],
         "cusp" => &["alpha", "damping-index", "zeta1", "zeta2"],
         "backbone" => &["alpha"],
         "ehl" => &["moes-m", "moes-l"],

@@ -592,3 +592,117 @@ fn cusp_json_and_errors() {
         "unexpected",
     );
 }
+
+/// The paper's σ = 0.4 µm, 200 km/h case (track A, F_n = 1) in the dimensionless mode.
+const SIGMA04: [&str; 10] = [
+    "--alpha",
+    "4.076",
+    "--damping-index=-0.2204",
+    "--zeta1=-0.03766",
+    "--zeta2",
+    "0.04312",
+    "--force",
+    "0.00703",
+    "--model",
+    "taylor",
+];
+
+fn basins_json(extra: &[&str]) -> serde_json::Value {
+    let mut args = vec!["basins"];
+    args.extend_from_slice(&SIGMA04);
+    args.extend_from_slice(extra);
+    args.push("--json");
+    json(&args)
+}
+
+#[test]
+fn basins_json_has_the_documented_keys_inside_and_outside_the_folds() {
+    // inside the fold interval (0.9015, 0.9640): two stable responses and a saddle
+    let v = basins_json(&["--omega", "0.93", "--grid", "6"]);
+    let attractors = v["attractors"].as_array().expect("attractors");
+    let fractions = v["fractions"].as_array().expect("fractions");
+    assert_eq!(attractors.len(), fractions.len());
+    let stable: Vec<usize> = (0..attractors.len())
+        .filter(|&i| attractors[i]["stable"] == true)
+        .collect();
+    assert_eq!(stable.len(), 2, "{attractors:?}");
+    for a in attractors {
+        assert_eq!(a["poincare"].as_array().map(Vec::len), Some(2));
+        assert!(a["s1"].as_f64().is_some());
+    }
+    for f in fractions {
+        let ci = f["ci95"].as_array().expect("ci95");
+        assert!(
+            ci[0].as_f64() <= f["fraction"].as_f64() && f["fraction"].as_f64() <= ci[1].as_f64()
+        );
+    }
+    let labels = v["labels"].as_array().expect("labels for --grid");
+    assert_eq!(labels.len(), 6);
+    let n = attractors.len() as i64;
+    for row in labels {
+        let row = row.as_array().expect("a row");
+        assert_eq!(row.len(), 6);
+        for l in row {
+            let l = l.as_i64().expect("an integer label");
+            assert!(l == -1 || l == -2 || (0..n).contains(&l), "{l}");
+            // saddles label nothing
+            assert!(l < 0 || attractors[l as usize]["stable"] == true);
+        }
+    }
+    for key in ["z", "v"] {
+        let r = v["box"][key].as_array().expect("box");
+        assert!(r[0].as_f64() < r[1].as_f64());
+    }
+    let kick = &v["smallest_kick"];
+    assert!(kick["dv"].as_f64().is_some_and(|x| x > 0.0), "{kick}");
+    assert!(kick["dv_m_per_s"].is_null(), "dimensionless mode: no SI");
+    let d = &v["diagnostics"];
+    assert_eq!(d["states"], 36);
+    for key in ["periods", "unresolved", "seconds"] {
+        assert!(d[key].as_f64().is_some(), "{key}");
+    }
+    // outside: one response takes every state
+    let v = basins_json(&["--omega", "0.85", "--samples", "32", "--seed", "5"]);
+    let attractors = v["attractors"].as_array().expect("attractors");
+    assert_eq!(attractors.len(), 1);
+    assert_eq!(v["fractions"][0]["fraction"], 1.0);
+    assert!(v.get("labels").is_none(), "labels only for --grid");
+}
+
+#[test]
+fn basins_bad_input() {
+    let with = |extra: &[&str]| {
+        let mut a = vec!["basins"];
+        a.extend_from_slice(&SIGMA04);
+        a.extend_from_slice(extra);
+        a.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    let check = |extra: &[&str], flag: &str, reason: &str| {
+        let args = with(extra);
+        let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+        assert_input_error(&refs, flag, reason);
+    };
+    check(&["--grid", "4"], "--omega", "required");
+    check(
+        &["--omega", "0.93", "--grid", "5000"],
+        "--grid",
+        "at most 1024",
+    );
+    check(&["--omega", "0.93", "--grid", "1"], "--grid", "at least 2");
+    check(
+        &["--omega", "0.93", "--samples", "99999999"],
+        "--samples",
+        "at most",
+    );
+    check(
+        &["--omega", "0.93", "--grid", "4", "--seed", "3"],
+        "--seed",
+        "no effect",
+    );
+    check(&["--omega=-1", "--grid", "4"], "--omega", "");
+    check(
+        &["--omega", "0.93", "--grid", "4", "--samples", "4"],
+        "--samples",
+        "cannot be used",
+    );
+}
