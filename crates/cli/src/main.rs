@@ -7,6 +7,7 @@
 //! flags are one table (`flags.rs`): each names its scenario key, unit and help.
 
 mod backbone;
+mod basins;
 mod calibrate;
 mod characterize;
 mod cusp;
@@ -48,6 +49,9 @@ enum Command {
     /// The EHL film of the smooth line contact and its dynamic stiffness (issue 11): from Moes'
     /// groups or the physical contact.
     Ehl(ehl::EhlArgs),
+    /// Basins of attraction at one Ω: which response an initial state reaches, the basin-stability
+    /// fractions with 95 % intervals, and the smallest velocity kick that tips the small response.
+    Basins(basins::BasinsArgs),
     /// Calibrates the paper's unpublished inputs against its published stiffness laws, with
     /// identifiability and a verdict per target (issue 12).
     Calibrate(calibrate::CalibrateArgs),
@@ -68,6 +72,7 @@ fn main() -> ExitCode {
         Command::Frc(a) => frc::run(&a),
         Command::Cusp(a) => cusp::run(&a),
         Command::Ehl(a) => ehl::run(&a),
+        Command::Basins(a) => basins::run(&a),
         Command::Calibrate(a) => calibrate::run(&a),
         Command::Run(a) => run::run(&a),
     };
