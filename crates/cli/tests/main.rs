@@ -670,6 +670,8 @@ fn calibrate_refuses_bad_lists_by_flag() {
         assert!(e.contains(needle), "{args:?}: {e}");
         assert_eq!(e.lines().count(), 1, "{e}");
     }
+}
+
 /// The paper's σ = 0.4 µm, 200 km/h case (track A, F_n = 1) in the dimensionless mode.
 const SIGMA04: [&str; 10] = [
     "--alpha",
