@@ -21,6 +21,7 @@
 //! | the static chain up to the oscillator, in one pass | [`chain`] | [`Chain`] |
 //! | everything for one scenario | [`run`], [`run_scenario`] | [`RunResult`] |
 //! | a grid of scenarios in parallel, with progress | [`run_grid`] + an [`Observer`] | `Vec<Result<RunResult, _>>` |
+//! | a slice of a grid (shards, distributed runs) | [`grid_points`], [`shard_range`], [`run_grid_slice`] | `Vec<Result<RunResult, _>>` |
 //!
 //! A [`Scenario`] holds every input of MODEL.md §1 in the units users think in (µm, km/h, kN, t),
 //! in sections, each default written once (in the section's `impl Default`, or taken from the
@@ -66,7 +67,10 @@ mod response;
 pub mod scenario;
 
 pub use error::SweepError;
-pub use pipeline::{Chain, Observer, RunResult, Silent, chain, run, run_grid, run_scenario};
+pub use pipeline::{
+    Chain, Observer, RunResult, Silent, chain, grid_points, run, run_grid, run_grid_slice,
+    run_scenario, shard_range,
+};
 pub use problem::{DynamicsPlan, OMEGA_MAX, OMEGA_MIN, Problem};
 pub use report::{
     CharacterizeReport, CurveReport, DampingReport, LoadShareReport, ScenarioSummary, characterize,

@@ -238,7 +238,34 @@ pub fn run_grid(
     scenario: &Scenario,
     observer: &dyn Observer,
 ) -> Result<Vec<Result<RunResult, SweepError>>, SweepError> {
-    let scenarios = scenario.expand()?;
+    run_grid_slice(scenario, 0..usize::MAX, observer)
+}
+
+/// The number of points of `scenario`'s grid (1 without a grid), in the order of
+/// [`Scenario::expand`].
+///
+/// # Errors
+/// An invalid grid (an empty list, too many points).
+pub fn grid_points(scenario: &Scenario) -> Result<usize, SweepError> {
+    Ok(scenario.expand()?.len())
+}
+
+/// The points `range` of `scenario`'s grid (in [`Scenario::expand`] order; the range is cut to
+/// the grid), run as [`run_grid`] runs them: the concatenation of the slices of a partition of
+/// `0..grid_points` is bitwise the result of [`run_grid`].
+///
+/// # Errors
+/// An invalid grid; the per-scenario errors are returned in place.
+pub fn run_grid_slice(
+    scenario: &Scenario,
+    range: std::ops::Range<usize>,
+    observer: &dyn Observer,
+) -> Result<Vec<Result<RunResult, SweepError>>, SweepError> {
+    let mut scenarios = scenario.expand()?;
+    let end = range.end.min(scenarios.len());
+    let start = range.start.min(end);
+    scenarios.truncate(end);
+    let scenarios = scenarios.split_off(start);
     observer.started(scenarios.len());
     let results = scenarios
         .par_iter()
@@ -250,4 +277,17 @@ pub fn run_grid(
         .collect();
     observer.finished();
     Ok(results)
+}
+
+/// The points of shard `index` (0-based) of `count` deterministic, contiguous slices of a grid of
+/// `total` points: `[index · total / count, (index + 1) · total / count)`. The shards of one
+/// `count` partition `0..total`, each point in exactly one; `None` when `count` is 0 or `index`
+/// is not below it.
+pub fn shard_range(total: usize, index: usize, count: usize) -> Option<std::ops::Range<usize>> {
+    if count == 0 || index >= count {
+        return None;
+    }
+    // u128: total · count cannot overflow
+    let at = |i: usize| ((total as u128 * i as u128) / count as u128) as usize;
+    Some(at(index)..at(index + 1))
 }
