@@ -82,6 +82,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "wheelrail-ehl",
         ],
     ),
+    ("wheelrail-python", &["wheelrail-sweep", "wheelrail-dynamics"]),
     ("wheelrail-tests", &[]),
 ];
 

@@ -1,0 +1,82 @@
+"""wheelrail: nonlinear dynamics of the rough, lubricated wheel-rail contact.
+
+The Rust core of https://github.com/wheelrail/wheelrail as Python functions. Every function
+takes a scenario (a dict of sections, the path of a TOML scenario file, or nothing for the
+MODEL.md defaults) and keyword arguments named like the scenario keys, in the units their names
+carry (``sigma_um`` in micrometres, ``speed_kmh`` in km/h, ``load_kn`` in kN, ...)::
+
+    >>> import wheelrail
+    >>> r = wheelrail.characterize(sigma_um=0.4, medium="oil")
+    >>> r["stiffness_fit"]["alpha"]["value"]            # the stiffness index alpha
+
+Results are the command line's ``--json`` objects, key for key, as dicts and lists; ``arrays``
+turns a list of records (a curve, a sweep, a branch) into numpy arrays. Invalid input raises
+``ScenarioError`` (a ``ValueError``) naming the key and the reason; a failed computation raises
+``ComputeError`` (a ``RuntimeError``). The GIL is released during every computation.
+
+``wheelrail.distributed.run_grid`` runs a scenario's grid over a Dask cluster or local
+processes.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Dict, Iterable, Mapping
+
+from . import _native
+from ._native import (
+    ComputeError,
+    ScenarioError,
+    backbone,
+    characterize,
+    cusp,
+    frc,
+    grid_size,
+    load_share,
+    run_grid,
+    run_scenario,
+    scenario,
+    scenario_hash,
+)
+
+__version__: str = _native.__version__
+
+__all__ = [
+    "ComputeError",
+    "ScenarioError",
+    "arrays",
+    "backbone",
+    "characterize",
+    "cusp",
+    "frc",
+    "grid_size",
+    "load_share",
+    "run_grid",
+    "run_scenario",
+    "scenario",
+    "scenario_hash",
+]
+
+
+def arrays(records: Iterable[Mapping[str, Any]]) -> Dict[str, Any]:
+    """A list of records (``characterize()["curve"]``, ``frc()["up"]``, ``frc(method="hb")["branch"]``,
+    ``backbone()["points"]``) as one numpy array per numeric or boolean key, in record order.
+
+    Numbers become ``float64`` (``None``, a missing value such as S1 at contact loss, becomes
+    NaN), booleans ``bool``, integers ``int64``; nested or text fields are left out. Needs numpy.
+    """
+    import numpy as np
+
+    records = list(records)
+    out: Dict[str, Any] = {}
+    if not records:
+        return out
+    for key in records[0]:
+        values = [r.get(key) for r in records]
+        present = [v for v in values if v is not None]
+        if present and all(isinstance(v, bool) for v in present):
+            out[key] = np.array([bool(v) for v in values], dtype=bool)
+        elif present and all(isinstance(v, int) and not isinstance(v, bool) for v in present) and len(present) == len(values):
+            out[key] = np.array(values, dtype=np.int64)
+        elif all(v is None or (isinstance(v, (int, float)) and not isinstance(v, bool)) for v in values):
+            out[key] = np.array([np.nan if v is None else float(v) for v in values], dtype=np.float64)
+    return out

@@ -1,0 +1,21 @@
+from typing import Any, Dict, Iterable, Mapping
+
+from . import distributed as distributed
+from ._native import (
+    ComputeError as ComputeError,
+    ScenarioError as ScenarioError,
+    backbone as backbone,
+    characterize as characterize,
+    cusp as cusp,
+    frc as frc,
+    grid_size as grid_size,
+    load_share as load_share,
+    run_grid as run_grid,
+    run_scenario as run_scenario,
+    scenario as scenario,
+    scenario_hash as scenario_hash,
+)
+
+__version__: str
+
+def arrays(records: Iterable[Mapping[str, Any]]) -> Dict[str, Any]: ...

@@ -1,0 +1,77 @@
+"""Type stubs of the compiled core (see wheelrail/__init__.py for the package)."""
+
+from os import PathLike
+from typing import Any, Dict, List, Mapping, Optional, Union
+
+Scenario = Union[Mapping[str, Any], str, "PathLike[str]", None]
+Report = Dict[str, Any]
+
+__version__: str
+
+class ScenarioError(ValueError):
+    """Invalid scenario value or keyword; ``key`` names the key (``surface.sigma_um``)."""
+
+    key: Optional[str]
+
+class ComputeError(RuntimeError):
+    """A computation that failed (a solve, a fit, a continuation)."""
+
+def load_share(scenario: Scenario = None, **keys: Any) -> Report:
+    """Load sharing at ``load_kn`` (kN; default W_s): gamma1, gamma2, fluid_load_ratio,
+    asperity_load_ratio (–), film_thickness_m (m). ``wheelrail loadshare --json``'s object."""
+
+def characterize(scenario: Scenario = None, **keys: Any) -> Report:
+    """The characteristic curve (force_n in N, deflection_m in m), F_k = k z^alpha
+    (``["stiffness_fit"]["alpha"]["value"]``), the damping law C_t = c z^n + b (N·s/m), the static
+    equilibrium and zeta1, zeta2. ``wheelrail characterize --json``'s object."""
+
+def backbone(alpha: float, beta_n: float = 1.0, scenario: Scenario = None, **keys: Any) -> Report:
+    """Omega0 (–) against Z0 (–): Eq. 36 and the numerical backbone (keys z0_max,
+    backbone_points). ``wheelrail backbone --json``'s object."""
+
+def frc(
+    scenario: Scenario = None,
+    *,
+    alpha: Optional[float] = None,
+    damping_index: Optional[float] = None,
+    zeta1: Optional[float] = None,
+    zeta2: Optional[float] = None,
+    force: Optional[float] = None,
+    beta_n: Optional[float] = None,
+    zeta_suspension: Optional[float] = None,
+    **keys: Any,
+) -> Report:
+    """Frequency response (Omega = omega/omega_s, S = z/delta): sweeps (``method="sweep"``) or
+    harmonic balance (``method="hb"``); dimensionless or through the chain.
+    ``wheelrail frc --json``'s object."""
+
+def cusp(
+    scenario: Scenario = None,
+    *,
+    alpha: Optional[float] = None,
+    damping_index: Optional[float] = None,
+    zeta1: Optional[float] = None,
+    zeta2: Optional[float] = None,
+    beta_n: Optional[float] = None,
+    zeta_suspension: Optional[float] = None,
+    **keys: Any,
+) -> Report:
+    """The cusp of bistability (cusp_force, cusp_omega; cusp_excitation_ratio in chain mode).
+    ``wheelrail cusp --json``'s object."""
+
+def run_scenario(scenario: Scenario = None, **keys: Any) -> Report:
+    """The whole chain for one scenario without a grid: one entry of results.json's runs."""
+
+def grid_size(scenario: Scenario = None, **keys: Any) -> int:
+    """The number of grid points (1 without a grid)."""
+
+def run_grid(
+    scenario: Scenario = None, start: int = 0, stop: Optional[int] = None, **keys: Any
+) -> List[Report]:
+    """Grid points start..stop, in grid order: runs, or {"label", "error"} records."""
+
+def scenario(scenario: Scenario = None, **keys: Any) -> Report:
+    """The complete, checked scenario as a dict of sections."""
+
+def scenario_hash(scenario: Scenario = None, **keys: Any) -> str:
+    """The scenario's 16-hex-digit hash, as results folders record it."""
