@@ -13,6 +13,7 @@ mod ehl;
 mod flags;
 mod frc;
 mod loadshare;
+mod merge;
 mod output;
 mod run;
 mod tables;
@@ -50,6 +51,9 @@ enum Command {
     /// Runs a scenario file (or its grid) through the whole chain and writes results.json, CSV
     /// tables and plots, with a manifest.
     Run(run::RunArgs),
+    /// Merges the shard folders of a sharded run (`wheelrail run FILE --shard I/N`) into one
+    /// results folder with the unsharded run's results.json and CSV tables.
+    Merge(merge::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -65,6 +69,7 @@ fn main() -> ExitCode {
         Command::Cusp(a) => cusp::run(&a),
         Command::Ehl(a) => ehl::run(&a),
         Command::Run(a) => run::run(&a),
+        Command::Merge(a) => merge::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

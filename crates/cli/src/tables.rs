@@ -5,6 +5,16 @@ use serde::Serialize;
 use wheelrail_results::{OutputDir, OutputError, Program, csv_text};
 use wheelrail_sweep::{RunResult, Scenario, SweepError};
 
+/// The CSV tables a run may write, in the order written.
+pub const TABLES: &[&str] = &[
+    "summary.csv",
+    "characteristic.csv",
+    "frc.csv",
+    "hb_branch.csv",
+    "hb_folds.csv",
+    "backbone.csv",
+];
+
 /// A run as written to `results.json`: the results, or the error, per grid point.
 #[derive(Serialize)]
 struct ResultsFile<'a> {
@@ -112,45 +122,105 @@ struct BackboneRow<'a> {
     outcome: &'a str,
 }
 
-/// Writes the tables of a run of `scenario` (from `scenario_file`) into `dir`: `results.json`,
-/// `summary.csv`, `characteristic.csv`, `backbone.csv`, and `frc.csv` (method `sweep`) or
-/// `hb_branch.csv` and `hb_folds.csv` (method `hb`).
+/// Each grid point's entry of `results.json`'s `runs`, pretty-printed on its own: the run, or
+/// `{label, error}` (`labels[i]` names point `i` of `runs`).
+///
+/// # Errors
+/// [`OutputError::Serialise`].
+pub fn run_entries(
+    labels: &[String],
+    runs: &[Result<RunResult, SweepError>],
+) -> Result<Vec<String>, OutputError> {
+    runs.iter()
+        .zip(labels.iter().chain(std::iter::repeat(&String::new())))
+        .map(|(r, label)| {
+            let entry = match r {
+                Ok(r) => RunEntry::Ok(r),
+                Err(e) => RunEntry::Err {
+                    label: label.clone(),
+                    error: e.to_string(),
+                },
+            };
+            serde_json::to_string_pretty(&entry).map_err(|e| OutputError::Serialise {
+                what: "results.json".to_owned(),
+                message: e.to_string(),
+            })
+        })
+        .collect()
+}
+
+/// The text of `results.json` from its header and the pretty-printed entries of
+/// [`run_entries`]: exactly what `serde_json::to_string_pretty` gives for the whole file, so a
+/// run and a merge of shards (whose entries come from the shards) write the same bytes.
+///
+/// # Errors
+/// [`OutputError::Serialise`].
+pub fn results_json(
+    program: &Program,
+    scenario_file: &str,
+    scenario_hash: &str,
+    entries: &[String],
+) -> Result<String, OutputError> {
+    let header = ResultsFile {
+        program,
+        scenario_file,
+        scenario_hash,
+        runs: Vec::new(),
+    };
+    let text = serde_json::to_string_pretty(&header).map_err(|e| OutputError::Serialise {
+        what: "results.json".to_owned(),
+        message: e.to_string(),
+    })?;
+    if entries.is_empty() {
+        return Ok(text + "\n");
+    }
+    let head = text
+        .strip_suffix("[]\n}")
+        .ok_or_else(|| OutputError::Serialise {
+            what: "results.json".to_owned(),
+            message: "unexpected layout of the header".to_owned(),
+        })?;
+    let mut out = String::from(head);
+    out.push_str("[\n");
+    for (i, e) in entries.iter().enumerate() {
+        for (j, line) in e.lines().enumerate() {
+            if j > 0 {
+                out.push('\n');
+            }
+            out.push_str("    ");
+            out.push_str(line);
+        }
+        out.push_str(if i + 1 < entries.len() { ",\n" } else { "\n" });
+    }
+    out.push_str("  ]\n}\n");
+    Ok(out)
+}
+
+/// The label of every grid point of `scenario` (the scenario's own without a grid).
+pub fn grid_labels(scenario: &Scenario) -> Vec<String> {
+    match scenario.expand() {
+        Ok(s) => s.iter().map(Scenario::label).collect(),
+        Err(_) => vec![scenario.label()],
+    }
+}
+
+/// Writes the tables of a run (from `scenario_file`; `labels[i]` names point `i` of `runs`)
+/// into `dir`: `results.json`, `summary.csv`, `characteristic.csv`, `backbone.csv`, and
+/// `frc.csv` (method `sweep`) or `hb_branch.csv` and `hb_folds.csv` (method `hb`).
 ///
 /// # Errors
 /// [`OutputError`] for the first file that cannot be written.
 pub fn write_run_tables(
     dir: &mut OutputDir,
     scenario_file: &str,
-    scenario: &Scenario,
+    labels: &[String],
     runs: &[Result<RunResult, SweepError>],
 ) -> Result<(), OutputError> {
     let hash = dir.scenario_hash().to_owned();
     let program = dir.program().clone();
-    let labels: Vec<String> = match scenario.expand() {
-        Ok(s) => s.iter().map(Scenario::label).collect(),
-        Err(_) => vec![scenario.label()],
-    };
-    let results = ResultsFile {
-        program: &program,
-        scenario_file,
-        scenario_hash: &hash,
-        runs: runs
-            .iter()
-            .zip(labels.iter().chain(std::iter::repeat(&String::new())))
-            .map(|(r, label)| match r {
-                Ok(r) => RunEntry::Ok(r),
-                Err(e) => RunEntry::Err {
-                    label: label.clone(),
-                    error: e.to_string(),
-                },
-            })
-            .collect(),
-    };
-    let text = serde_json::to_string_pretty(&results).map_err(|e| OutputError::Serialise {
-        what: "results.json".to_owned(),
-        message: e.to_string(),
-    })?;
-    dir.write("results.json", (text + "\n").as_bytes())?;
+    let entries = run_entries(labels, runs)?;
+    let text = results_json(&program, scenario_file, &hash, &entries)?;
+    dir.write("results.json", text.as_bytes())?;
 
     let ok: Vec<&RunResult> = runs.iter().filter_map(|r| r.as_ref().ok()).collect();
     let summary = csv_text(

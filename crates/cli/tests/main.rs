@@ -4,6 +4,7 @@ use std::process::{Command, Output};
 mod fuzz;
 mod kill;
 mod scenarios;
+mod shards;
 
 fn wheelrail(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_wheelrail"))
