@@ -82,7 +82,10 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "wheelrail-ehl",
         ],
     ),
-    ("wheelrail-python", &["wheelrail-sweep", "wheelrail-dynamics"]),
+    (
+        "wheelrail-python",
+        &["wheelrail-sweep", "wheelrail-dynamics"],
+    ),
     ("wheelrail-tests", &[]),
 ];
 

@@ -20,7 +20,7 @@ use std::path::PathBuf;
 
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList, PyString};
+use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 use pythonize::{Depythonizer, pythonize};
 use serde::Serialize;
 use wheelrail_dynamics::DynamicsError;
@@ -123,9 +123,44 @@ fn compute<T: Send>(py: Python<'_>, f: impl FnOnce() -> Result<T, Failure> + Sen
     }
 }
 
-/// A report as the command line's JSON, as Python objects.
+/// A report as the command line's JSON, as Python objects (dicts, lists, numbers, strings,
+/// None).
 fn to_py<'py, T: Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
-    pythonize(py, value).map_err(|e| ComputeError::new_err(format!("cannot convert: {e}")))
+    let obj =
+        pythonize(py, value).map_err(|e| ComputeError::new_err(format!("cannot convert: {e}")))?;
+    lists_for_tuples(obj)
+}
+
+/// JSON has no tuples: pythonize gives a Rust tuple (a range `(lo, hi)`) as a Python tuple,
+/// the command line's JSON as a list; make it a list, everywhere in `obj`.
+fn lists_for_tuples(obj: Bound<'_, PyAny>) -> PyResult<Bound<'_, PyAny>> {
+    if let Ok(d) = obj.cast::<PyDict>() {
+        for (k, v) in d.iter() {
+            if v.is_instance_of::<PyDict>()
+                || v.is_instance_of::<PyList>()
+                || v.is_instance_of::<PyTuple>()
+            {
+                d.set_item(k, lists_for_tuples(v)?)?;
+            }
+        }
+    } else if let Ok(l) = obj.cast::<PyList>() {
+        for i in 0..l.len() {
+            let v = l.get_item(i)?;
+            if v.is_instance_of::<PyDict>()
+                || v.is_instance_of::<PyList>()
+                || v.is_instance_of::<PyTuple>()
+            {
+                l.set_item(i, lists_for_tuples(v)?)?;
+            }
+        }
+    } else if let Ok(t) = obj.cast::<PyTuple>() {
+        let items = t
+            .iter()
+            .map(lists_for_tuples)
+            .collect::<PyResult<Vec<_>>>()?;
+        return Ok(PyList::new(obj.py(), items)?.into_any());
+    }
+    Ok(obj)
 }
 
 /// Copies `src`'s sections into `dst`, merging section dicts key by key.

@@ -1,0 +1,175 @@
+"""The wheelrail package against the command line: every function gives the CLI's --json object
+key for key and bit for bit; errors; numpy arrays; the GIL released."""
+
+import json
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import wheelrail
+
+PAPER = dict(alpha=4.076, damping_index=-0.2204, zeta1=-0.03766, zeta2=0.04312)
+PAPER_FLAGS = ["--alpha", "4.076", "--damping-index", "-0.2204", "--zeta1", "-0.03766", "--zeta2", "0.04312"]
+
+
+def test_load_share_is_the_cli_object(cli):
+    assert wheelrail.load_share(sigma_um=0.3, speed_kmh=250) == cli.json("loadshare", "--sigma-um", "0.3", "--speed-kmh", "250")
+
+
+def test_characterize_is_the_cli_object(cli):
+    py = wheelrail.characterize(sigma_um=0.4)
+    assert py == cli.json("characterize", "--sigma-um", "0.4")
+    assert list(py) == ["scenario", "z0_m", "reference_load_n", "curve", "stiffness_fit", "equilibrium", "damping"]
+    oil = wheelrail.characterize(medium="oil", damping="solid-only")
+    assert oil == cli.json("characterize", "--medium", "oil", "--damping", "solid-only")
+    assert oil["stiffness_fit"]["alpha"]["value"] != py["stiffness_fit"]["alpha"]["value"]
+
+
+def test_backbone_is_the_cli_object(cli):
+    py = wheelrail.backbone(4.076, z0_max=0.2, backbone_points=5)
+    assert py == cli.json("backbone", "--alpha", "4.076", "--z0-max", "0.2", "--points", "5")
+    assert len(py["points"]) == 5
+
+
+def test_frc_sweep_hb_and_chain_are_the_cli_objects(cli):
+    py = wheelrail.frc(**PAPER, force=0.00703, points=25, omega_min=0.85, omega_max=1.0)
+    assert py == cli.json("frc", *PAPER_FLAGS, "--force", "0.00703", "--points", "25", "--omega-min", "0.85", "--omega-max", "1.0")
+    assert py["jump_down_omega"] < py["jump_up_omega"] < 1.0
+    hb = wheelrail.frc(**PAPER, force=0.00703, method="hb")
+    assert hb == cli.json("frc", *PAPER_FLAGS, "--force", "0.00703", "--method", "hb")
+    assert len(hb["folds"]) == 2
+    chain = wheelrail.frc(points=9, damping="solid-only")
+    assert chain == cli.json("frc", "--points", "9", "--damping", "solid-only")
+    assert chain["source"] == "chain"
+
+
+def test_cusp_is_the_cli_object(cli):
+    case = dict(alpha=4.22, damping_index=-0.1102, zeta1=-0.04324, zeta2=0.04545)
+    py = wheelrail.cusp(**case)
+    flags = ["--alpha", "4.22", "--damping-index", "-0.1102", "--zeta1", "-0.04324", "--zeta2", "0.04545"]
+    assert py == cli.json("cusp", *flags)
+    assert 0 < py["cusp_force"] < 0.00679
+
+
+def test_run_scenario_from_a_dict_a_toml_file_and_keywords(cli, tmp_path):
+    toml = tmp_path / "one.toml"
+    toml.write_text('[surface]\nsigma_um = 0.35\n[characteristic]\ndamping = "solid-only"\n[dynamics]\npoints = 9\nbackbone_points = 5\n')
+    from_file = wheelrail.run_scenario(str(toml))
+    from_dict = wheelrail.run_scenario({"surface": {"sigma_um": 0.35}, "characteristic": {"damping": "solid-only"}, "dynamics": {"points": 9, "backbone_points": 5}})
+    from_keys = wheelrail.run_scenario(sigma_um=0.35, damping="solid-only", points=9, backbone_points=5)
+    assert from_file == from_dict == from_keys
+    cli("run", str(toml), "--out", str(tmp_path / "out"), "--quiet")
+    runs = json.loads((tmp_path / "out" / "results.json").read_text())["runs"]
+    assert runs == [from_file]
+    # keywords override a file's values
+    assert wheelrail.run_scenario(str(toml), sigma_um=0.45)["scenario"]["surface"]["sigma_um"] == 0.45
+    with pytest.raises(wheelrail.ScenarioError, match="grid of 2 point"):
+        wheelrail.run_scenario(grid={"sigma_um": [0.3, 0.4]})
+
+
+def test_errors_name_the_key_and_the_reason(tmp_path):
+    with pytest.raises(ValueError) as e:
+        wheelrail.characterize(sigma_um=-1)
+    assert isinstance(e.value, wheelrail.ScenarioError)
+    assert str(e.value) == "surface.sigma_um = -1: must be positive"
+    assert e.value.key == "surface.sigma_um"
+    with pytest.raises(wheelrail.ScenarioError, match="operation.speed_kmh = 0: must be positive"):
+        wheelrail.load_share(speed_kmh=0)
+    with pytest.raises(wheelrail.ScenarioError, match="must be finite"):
+        wheelrail.load_share(load_kn=float("nan"))
+    with pytest.raises(wheelrail.ScenarioError, match="unknown keyword `sigma`"):
+        wheelrail.load_share(sigma=0.3)
+    with pytest.raises(wheelrail.ScenarioError, match="operation.medium") as e:
+        wheelrail.load_share(medium="juice")
+    assert e.value.key == "operation.medium"
+    with pytest.raises(wheelrail.ScenarioError, match="surface.sigma_um"):
+        wheelrail.load_share(sigma_um="thin")
+    with pytest.raises(wheelrail.ScenarioError, match="imaginary"):
+        wheelrail.load_share(sigma_um=0.05)
+    with pytest.raises(wheelrail.ScenarioError, match="at most 10000"):
+        wheelrail.characterize(curve_points=4294967296)
+    with pytest.raises(wheelrail.ScenarioError, match="damping_index is required"):
+        wheelrail.frc(alpha=4.0)
+    with pytest.raises(wheelrail.ScenarioError, match="alpha = NaN: must be finite"):
+        wheelrail.frc(alpha=float("nan"), damping_index=0, zeta1=0.1, zeta2=0, force=0.1)
+    with pytest.raises(wheelrail.ScenarioError, match="no-such.toml"):
+        wheelrail.run_scenario(str(tmp_path / "no-such.toml"))
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[surface]\nsigmaa = 1\n")
+    with pytest.raises(wheelrail.ScenarioError, match="sigmaa"):
+        wheelrail.run_scenario(str(bad))
+    with pytest.raises(TypeError):
+        wheelrail.load_share(42)
+    # a computation that fails: the printed paper damping has no law for the dynamics
+    with pytest.raises(wheelrail.ComputeError, match="overdamped") as e:
+        wheelrail.frc(points=9, damping="paper")
+    assert isinstance(e.value, RuntimeError) and not isinstance(e.value, ValueError)
+
+
+def test_arrays_dtypes_and_shapes():
+    c = wheelrail.characterize(curve_points=40)
+    a = wheelrail.arrays(c["curve"])
+    assert a["deflection_m"].dtype == np.float64 and a["deflection_m"].shape == (40,)
+    assert a["iterations"].dtype == np.int64
+    assert np.all(np.diff(a["force_n"]) > 0)
+    f = wheelrail.arrays(wheelrail.frc(**PAPER, force=0.00703, points=31)["up"])
+    assert f["omega"].shape == (31,) and f["s1"].dtype == np.float64
+    assert f["contact_loss"].dtype == np.bool_
+    h = wheelrail.arrays(wheelrail.frc(**PAPER, force=0.00703, method="hb")["branch"])
+    assert h["stable"].dtype == np.bool_ and h["s1"].shape == h["omega"].shape
+    assert wheelrail.arrays([]) == {}
+
+
+def _slow():
+    # most of a second of Rust: up and down sweeps of 150 points
+    return wheelrail.frc(**PAPER, force=0.00703, points=150)
+
+
+def test_the_gil_is_released_while_rust_computes():
+    # while one thread is inside a computation, the main thread keeps running Python; with the
+    # GIL held it could not run at all until the computation returned
+    inside = []
+    done = threading.Event()
+
+    def work():
+        t0 = time.perf_counter()
+        _slow()
+        inside.append((t0, time.perf_counter()))
+        done.set()
+
+    t = threading.Thread(target=work)
+    t.start()
+    ticks = []
+    while not done.is_set():
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
+    t.join()
+    (t0, t1) = inside[0]
+    assert t1 - t0 > 0.05, "the computation is too short to tell"
+    during = [x for x in ticks if t0 + 0.01 < x < t1 - 0.01]
+    # 1 ms naps: hundreds of ticks with the GIL released, none with it held
+    assert len(during) >= 20, f"{len(during)} ticks in {t1 - t0:.3f} s"
+
+
+def test_two_threads_compute_at_once():
+    spans = []
+    lock = threading.Lock()
+
+    def work():
+        t0 = time.perf_counter()
+        _slow()
+        with lock:
+            spans.append((t0, time.perf_counter()))
+
+    ts = [threading.Thread(target=work) for _ in range(2)]
+    for t in ts:
+        t.start()
+    for t in ts:
+        t.join()
+    (a0, a1), (b0, b1) = sorted(spans)
+    # the second started before the first finished: both were inside Rust at once (with the GIL
+    # held, the second thread could not have started Python code during the first's call, and
+    # the thread start above is immediate)
+    assert b0 < a1 - 0.25 * (a1 - a0), spans
