@@ -83,6 +83,10 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "wheelrail-ehl",
         ],
     ),
+    (
+        "wheelrail-python",
+        &["wheelrail-sweep", "wheelrail-dynamics"],
+    ),
     ("wheelrail-tests", &[]),
 ];
 

@@ -15,6 +15,7 @@ mod ehl;
 mod flags;
 mod frc;
 mod loadshare;
+mod merge;
 mod output;
 mod run;
 mod tables;
@@ -58,6 +59,9 @@ enum Command {
     /// Runs a scenario file (or its grid) through the whole chain and writes results.json, CSV
     /// tables and plots, with a manifest.
     Run(run::RunArgs),
+    /// Merges the shard folders of a sharded run (`wheelrail run FILE --shard I/N`) into one
+    /// results folder with the unsharded run's results.json and CSV tables.
+    Merge(merge::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -75,6 +79,7 @@ fn main() -> ExitCode {
         Command::Basins(a) => basins::run(&a),
         Command::Calibrate(a) => calibrate::run(&a),
         Command::Run(a) => run::run(&a),
+        Command::Merge(a) => merge::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

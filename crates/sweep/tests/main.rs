@@ -2,3 +2,4 @@
 
 mod calibrate;
 mod scenario;
+mod slices;
