@@ -37,7 +37,12 @@
 //! The crate does no I/O. Every constructor validates its input and returns a [`ContactError`]
 //! naming the field; the tail integrals are total functions of t (finite, never NaN for a
 //! non-NaN argument, exactly zero past underflow).
-#![warn(missing_docs)]
+#![deny(missing_docs)]
+
+// The README's examples, compiled and run as doc-tests (not part of the documentation).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 mod error;
 mod surface;

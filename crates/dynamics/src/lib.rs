@@ -263,7 +263,12 @@
 //! assert!(cusp.cusp_force < force);
 //! # Ok::<(), wheelrail_dynamics::DynamicsError>(())
 //! ```
-#![warn(missing_docs)]
+#![deny(missing_docs)]
+
+// The README's examples, compiled and run as doc-tests (not part of the documentation).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 mod backbone;
 mod error;

@@ -157,7 +157,12 @@
 //!
 //! The crate knows nothing of any application: no I/O (the committed table is compiled in),
 //! no printing (generation progress goes through [`TableObserver`]).
-#![warn(missing_docs)]
+#![deny(missing_docs)]
+
+// The README's examples, compiled and run as doc-tests (not part of the documentation).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 pub mod error;
 pub mod frequency;

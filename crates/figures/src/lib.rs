@@ -5,7 +5,12 @@
 //!
 //! Every figure written into a results folder carries the scenario hash in its title line, so a
 //! plot can always be matched with the tables beside it.
-#![warn(missing_docs)]
+#![deny(missing_docs)]
+
+// The README's examples, compiled and run as doc-tests (not part of the documentation).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 mod ehl;
 mod panels;

@@ -67,7 +67,12 @@
 //! assert!(fit.quality.r_squared > 0.999_999);
 //! # Ok::<(), wheelrail_fitting::FitError>(())
 //! ```
-#![warn(missing_docs)]
+#![deny(missing_docs)]
+
+// The README's examples, compiled and run as doc-tests (not part of the documentation).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 mod data;
 mod error;

@@ -42,7 +42,12 @@
 //! ```
 //!
 //! The crate does no I/O; every failure is a [`LubricationError`].
-#![warn(missing_docs)]
+#![deny(missing_docs)]
+
+// The README's examples, compiled and run as doc-tests (not part of the documentation).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 mod characteristic;
 mod dynamic;

@@ -12,6 +12,8 @@
 //! published cases, track B's chains) are computed once, in [`Inputs`]. Results are keyed by typed ids ([`Roughness`], [`Speed`], [`Track`],
 //! [`CaseKey`], [`ItemId`]); every number in the report is computed.
 
+#![deny(missing_docs)]
+
 use std::collections::BTreeMap;
 
 use rayon::prelude::*;

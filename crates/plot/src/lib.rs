@@ -128,6 +128,13 @@
 //!
 //! [`PlotError`] is this crate's own error type; callers wrap it in theirs.
 
+#![deny(missing_docs)]
+
+// The README's examples, compiled and run as doc-tests (not part of the documentation).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
+
 mod error;
 mod geometry;
 mod layout;

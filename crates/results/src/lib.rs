@@ -12,7 +12,12 @@
 //! * A folder that already holds files is refused unless `force` is set; then the files the
 //!   previous manifest lists are removed first, and nothing else.
 
-#![warn(missing_docs)]
+#![deny(missing_docs)]
+
+// The README's examples, compiled and run as doc-tests (not part of the documentation).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 use std::fs;
 use std::io::Write;

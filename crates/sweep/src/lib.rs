@@ -54,7 +54,12 @@
 //!     println!("{}: jump up {:?}, jump down {:?}", run.label, frc.sweep.jump_up_omega, frc.sweep.jump_down_omega);
 //! }
 //! ```
-#![warn(missing_docs)]
+#![deny(missing_docs)]
+
+// The README's examples, compiled and run as doc-tests (not part of the documentation).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 pub mod ehl;
 mod error;

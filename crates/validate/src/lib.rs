@@ -14,7 +14,12 @@
 //! assert!(poisson_ratio("nu", 0.5).is_err());
 //! assert!(at_most("points", 10_001, 10_000, "at most 10000 points").is_err());
 //! ```
-#![warn(missing_docs)]
+#![deny(missing_docs)]
+
+// The README's examples, compiled and run as doc-tests (not part of the documentation).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 /// A real-valued input outside its admissible range.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
