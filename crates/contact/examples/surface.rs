@@ -79,35 +79,56 @@ fn moments(z: &[f64], dx: f64) -> (f64, f64, f64) {
     (m0, m2, m4)
 }
 
+/// One Simpson panel: its ends `a`, `b` and the integrand at `a`, the midpoint and `b`.
+#[derive(Clone, Copy)]
+struct Panel {
+    a: f64,
+    b: f64,
+    fa: f64,
+    fm: f64,
+    fb: f64,
+}
+
+impl Panel {
+    fn simpson(&self) -> f64 {
+        (self.b - self.a) / 6.0 * (self.fa + 4.0 * self.fm + self.fb)
+    }
+}
+
 /// Adaptive Simpson on [a, b] to absolute tolerance `tol`.
 fn simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
-    fn rec(
-        f: &dyn Fn(f64) -> f64,
-        a: f64,
-        b: f64,
-        fa: f64,
-        fm: f64,
-        fb: f64,
-        whole: f64,
-        tol: f64,
-        depth: u32,
-    ) -> f64 {
-        let m = 0.5 * (a + b);
-        let (lm, rm) = (0.5 * (a + m), 0.5 * (m + b));
-        let (flm, frm) = (f(lm), f(rm));
-        let left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
-        let right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
-        let delta = left + right - whole;
+    fn rec(f: &dyn Fn(f64) -> f64, p: Panel, whole: f64, tol: f64, depth: u32) -> f64 {
+        let m = 0.5 * (p.a + p.b);
+        let left = Panel {
+            a: p.a,
+            b: m,
+            fa: p.fa,
+            fm: f(0.5 * (p.a + m)),
+            fb: p.fm,
+        };
+        let right = Panel {
+            a: m,
+            b: p.b,
+            fa: p.fm,
+            fm: f(0.5 * (m + p.b)),
+            fb: p.fb,
+        };
+        let (l, r) = (left.simpson(), right.simpson());
+        let delta = l + r - whole;
         if depth == 0 || delta.abs() <= 15.0 * tol {
-            left + right + delta / 15.0
+            l + r + delta / 15.0
         } else {
-            rec(f, a, m, fa, flm, fm, left, 0.5 * tol, depth - 1)
-                + rec(f, m, b, fm, frm, fb, right, 0.5 * tol, depth - 1)
+            rec(f, left, l, 0.5 * tol, depth - 1) + rec(f, right, r, 0.5 * tol, depth - 1)
         }
     }
-    let (fa, fb, fm) = (f(a), f(b), f(0.5 * (a + b)));
-    let whole = (b - a) / 6.0 * (fa + 4.0 * fm + fb);
-    rec(f, a, b, fa, fm, fb, whole, tol, 40)
+    let p = Panel {
+        a,
+        b,
+        fa: f(a),
+        fm: f(0.5 * (a + b)),
+        fb: f(b),
+    };
+    rec(f, p, p.simpson(), tol, 40)
 }
 
 /// F_ν(t) by quadrature: ∫_0^V 2 v^{2ν+1} φ(t + v²) dv, V where t + v² = 40 (φ(40) ≈ 1e-348).
