@@ -181,7 +181,7 @@ pub(crate) fn solve(
         report.reynolds_residual = f64::INFINITY;
         return Err(report);
     }
-    let mut sigma = flux_scale(sys, &ws.fields, squeeze);
+    let sigma = flux_scale(sys, &ws.fields, squeeze);
     let (mut worst, mut load_res, mut merit) = measure(
         sys,
         &state.p,
@@ -225,43 +225,14 @@ pub(crate) fn solve(
         }
         let mut theta = 1.0;
         loop {
-            ws.trial_p[0] = 0.0;
-            ws.trial_p[n - 1] = 0.0;
-            for i in 1..n - 1 {
-                ws.trial_p[i] = (state.p[i] + theta * ws.delta[i - 1]).max(0.0);
-            }
-            let h00 = if with_h00 {
-                state.h00 + theta * ws.delta[m]
-            } else {
-                state.h00
-            };
-            sys.evaluate(&ws.trial_p, h00, squeeze, &mut ws.trial);
-            let hmin = ws.trial.min_film();
-            let ok = hmin.is_finite() && hmin > 0.0;
-            let mut trial_merit = f64::INFINITY;
-            if ok {
-                let s = flux_scale(sys, &ws.trial, squeeze);
-                let (_, _, tm) = measure(
-                    sys,
-                    &ws.trial_p,
-                    &ws.trial,
-                    s,
-                    closure,
-                    &mut state.cav,
-                    false,
-                );
-                trial_merit = tm;
-            }
+            let (h00, trial) = trial_step(sys, state, closure, squeeze, ws, theta, with_h00);
+            let ok = trial.is_some();
+            let trial_merit = trial.unwrap_or(f64::INFINITY);
             if ok
                 && trial_merit.is_finite()
                 && (trial_merit <= (1.0 - 1e-4 * theta) * merit || theta <= settings.min_damping)
             {
-                report.step = (1..n - 1)
-                    .map(|i| (ws.trial_p[i] - state.p[i]).abs())
-                    .fold(0.0, f64::max);
-                state.p.copy_from_slice(&ws.trial_p);
-                state.h00 = h00;
-                std::mem::swap(&mut ws.fields, &mut ws.trial);
+                report.step = accept(state, ws, h00);
                 break;
             }
             theta *= 0.5;
@@ -270,19 +241,7 @@ pub(crate) fn solve(
                 return Err(report);
             }
         }
-        sigma = flux_scale(sys, &ws.fields, squeeze);
-        (worst, load_res, merit) = measure(
-            sys,
-            &state.p,
-            &ws.fields,
-            sigma,
-            closure,
-            &mut state.cav,
-            true,
-        );
-        report.reynolds_residual = worst;
-        report.load_residual = load_res;
-        floor = roundoff_floor(&ws.fields, sigma);
+        (worst, load_res, merit, floor) = remeasure(sys, state, closure, squeeze, ws, &mut report);
         // chord steps: reuse the factorisation while each full step contracts fast (a change
         // of the cavitated set makes the reused rows inexact, which the contraction test
         // catches); otherwise factor afresh
@@ -292,54 +251,15 @@ pub(crate) fn solve(
             if ws.delta[..dim].iter().any(|d| !d.is_finite()) {
                 break;
             }
-            ws.trial_p[0] = 0.0;
-            ws.trial_p[n - 1] = 0.0;
-            for i in 1..n - 1 {
-                ws.trial_p[i] = (state.p[i] + ws.delta[i - 1]).max(0.0);
-            }
-            let h00 = if with_h00 {
-                state.h00 + ws.delta[m]
-            } else {
-                state.h00
-            };
-            sys.evaluate(&ws.trial_p, h00, squeeze, &mut ws.trial);
-            let hmin = ws.trial.min_film();
-            if !(hmin.is_finite() && hmin > 0.0) {
-                break;
-            }
-            let s = flux_scale(sys, &ws.trial, squeeze);
-            let (_, _, tm) = measure(
-                sys,
-                &ws.trial_p,
-                &ws.trial,
-                s,
-                closure,
-                &mut state.cav,
-                false,
-            );
+            let (h00, trial) = trial_step(sys, state, closure, squeeze, ws, 1.0, with_h00);
             // (a NaN merit fails this too)
-            if tm.is_nan() || tm > CHORD_MERIT_RATIO * merit {
-                break;
+            match trial {
+                Some(tm) if tm <= CHORD_MERIT_RATIO * merit => {}
+                _ => break,
             }
-            report.step = (1..n - 1)
-                .map(|i| (ws.trial_p[i] - state.p[i]).abs())
-                .fold(0.0, f64::max);
-            state.p.copy_from_slice(&ws.trial_p);
-            state.h00 = h00;
-            std::mem::swap(&mut ws.fields, &mut ws.trial);
-            sigma = flux_scale(sys, &ws.fields, squeeze);
-            (worst, load_res, merit) = measure(
-                sys,
-                &state.p,
-                &ws.fields,
-                sigma,
-                closure,
-                &mut state.cav,
-                true,
-            );
-            report.reynolds_residual = worst;
-            report.load_residual = load_res;
-            floor = roundoff_floor(&ws.fields, sigma);
+            report.step = accept(state, ws, h00);
+            (worst, load_res, merit, floor) =
+                remeasure(sys, state, closure, squeeze, ws, &mut report);
             report.chord_steps += 1;
             chords += 1;
         }
@@ -348,6 +268,83 @@ pub(crate) fn solve(
         return Ok(report);
     }
     Err(report)
+}
+
+/// Evaluates the trial state P + θΔ (projected onto P ≥ 0) and H00 + θΔ_H into `ws.trial`:
+/// its H00 and its merit, `None` where the film closes or the merit is not finite.
+fn trial_step(
+    sys: &System,
+    state: &mut State,
+    closure: Closure,
+    squeeze: Option<Squeeze<'_>>,
+    ws: &mut Workspace,
+    theta: f64,
+    with_h00: bool,
+) -> (f64, Option<f64>) {
+    let n = sys.nodes();
+    ws.trial_p[0] = 0.0;
+    ws.trial_p[n - 1] = 0.0;
+    for i in 1..n - 1 {
+        ws.trial_p[i] = (state.p[i] + theta * ws.delta[i - 1]).max(0.0);
+    }
+    let h00 = if with_h00 {
+        state.h00 + theta * ws.delta[n - 2]
+    } else {
+        state.h00
+    };
+    sys.evaluate(&ws.trial_p, h00, squeeze, &mut ws.trial);
+    let hmin = ws.trial.min_film();
+    if !(hmin.is_finite() && hmin > 0.0) {
+        return (h00, None);
+    }
+    let s = flux_scale(sys, &ws.trial, squeeze);
+    let (_, _, merit) = measure(
+        sys,
+        &ws.trial_p,
+        &ws.trial,
+        s,
+        closure,
+        &mut state.cav,
+        false,
+    );
+    (h00, merit.is_finite().then_some(merit))
+}
+
+/// Makes the trial the state; returns max |ΔP| of the step.
+fn accept(state: &mut State, ws: &mut Workspace, h00: f64) -> f64 {
+    let n = state.p.len();
+    let step = (1..n - 1)
+        .map(|i| (ws.trial_p[i] - state.p[i]).abs())
+        .fold(0.0, f64::max);
+    state.p.copy_from_slice(&ws.trial_p);
+    state.h00 = h00;
+    std::mem::swap(&mut ws.fields, &mut ws.trial);
+    step
+}
+
+/// max |φ|, the load residual, the merit and the round-off floor at the accepted state (the
+/// cavitated set updated), recorded in `report`.
+fn remeasure(
+    sys: &System,
+    state: &mut State,
+    closure: Closure,
+    squeeze: Option<Squeeze<'_>>,
+    ws: &Workspace,
+    report: &mut NewtonReport,
+) -> (f64, f64, f64, f64) {
+    let sigma = flux_scale(sys, &ws.fields, squeeze);
+    let (worst, load, merit) = measure(
+        sys,
+        &state.p,
+        &ws.fields,
+        sigma,
+        closure,
+        &mut state.cav,
+        true,
+    );
+    report.reynolds_residual = worst;
+    report.load_residual = load;
+    (worst, load, merit, roundoff_floor(&ws.fields, sigma))
 }
 
 /// The Newton direction at `state` with the current factorisation, into `ws.delta[..dim]`:
