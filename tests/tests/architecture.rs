@@ -38,6 +38,14 @@ const ALLOWED: &[(&str, &[&str])] = &[
         ],
     ),
     (
+        "wheelrail-calibrate",
+        &[
+            "wheelrail-sweep",
+            "wheelrail-fitting",
+            "wheelrail-lubrication",
+        ],
+    ),
+    (
         "wheelrail-figures",
         &[
             "wheelrail-results",
@@ -51,6 +59,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     (
         "wheelrail-cli",
         &[
+            "wheelrail-calibrate",
             "wheelrail-paper",
             "wheelrail-results",
             "wheelrail-sweep",
@@ -63,6 +72,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     (
         "wheelrail-paper",
         &[
+            "wheelrail-calibrate",
             "wheelrail-fitting",
             "wheelrail-results",
             "wheelrail-sweep",

@@ -3,10 +3,10 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use wheelrail_calibrate::{CalibrationSettings, Mode, Param, calibrate};
 use wheelrail_paper::Published;
 use wheelrail_paper::calibration::{TargetSet, targets};
 use wheelrail_sweep::Scenario;
-use wheelrail_sweep::calibrate::{CalibrationSettings, Mode, Param, calibrate};
 
 use crate::output::{Failure, emit, print_json};
 use crate::say;

@@ -1,11 +1,9 @@
-//! The paper's published stiffness laws as calibration targets ([`wheelrail_sweep::calibrate`]),
+//! The paper's published stiffness laws as calibration targets ([`wheelrail_calibrate::calibrate`]),
 //! each with half a unit of its last printed digit as the precision a calibrated value must
 //! reach.
 
+use wheelrail_calibrate::{Calibration, CalibrationSettings, Mode, Param, Target, calibrate};
 use wheelrail_lubrication::MediumPreset;
-use wheelrail_sweep::calibrate::{
-    Calibration, CalibrationSettings, Mode, Param, Target, calibrate,
-};
 use wheelrail_sweep::{Scenario, SweepError};
 
 use crate::cases::{Roughness, Speed};

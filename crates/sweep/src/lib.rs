@@ -62,7 +62,6 @@
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
 
-pub mod calibrate;
 pub mod ehl;
 mod error;
 pub mod limits;

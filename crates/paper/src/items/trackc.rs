@@ -13,7 +13,7 @@ use crate::calibration::{
     Committed, calibrated_scenario, committed, printed_half_unit, printed_half_unit_log10,
 };
 use crate::cases::{Inputs, TableCase, scenario_at};
-use wheelrail_sweep::calibrate::Param;
+use wheelrail_calibrate::Param;
 use crate::error::PaperError;
 use crate::finding::{Finding, Verdict, fmt_list, increasing};
 

@@ -4,8 +4,8 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use wheelrail_calibrate::{CalibrationSettings, Mode, Param, Target, calibrate};
 use wheelrail_lubrication::MediumPreset;
-use wheelrail_sweep::calibrate::{CalibrationSettings, Mode, Param, Target, calibrate};
 use wheelrail_sweep::{Problem, Scenario, curve};
 
 /// Table 2 of the paper (α, k as printed).

@@ -1,0 +1,3 @@
+//! The calibrate crate's integration tests, in one test binary.
+
+mod calibrate;
