@@ -120,7 +120,7 @@ pub struct RoughnessTrend {
     pub rising_everywhere: usize,
 }
 
-/// The result of [`calibrate`].
+/// The result of [`calibrate`](crate::calibrate).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Calibration {
     /// The mode.
