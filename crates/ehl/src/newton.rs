@@ -181,19 +181,8 @@ pub(crate) fn solve(
         report.reynolds_residual = f64::INFINITY;
         return Err(report);
     }
-    let sigma = flux_scale(sys, &ws.fields, squeeze);
-    let (mut worst, mut load_res, mut merit) = measure(
-        sys,
-        &state.p,
-        &ws.fields,
-        sigma,
-        closure,
-        &mut state.cav,
-        true,
-    );
-    report.reynolds_residual = worst;
-    report.load_residual = load_res;
-    let mut floor = roundoff_floor(&ws.fields, sigma);
+    let (mut worst, mut load_res, mut merit, mut floor) =
+        remeasure(sys, state, closure, squeeze, ws, &mut report);
     let converged = |worst: f64, load_res: f64, step: f64, floor: f64| {
         worst <= settings.tolerance.max(floor)
             && load_res <= settings.tolerance
