@@ -109,7 +109,11 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ),
     (
         "wheelrail-python",
-        &["wheelrail-sweep", "wheelrail-dynamics"],
+        &[
+            "wheelrail-sweep",
+            "wheelrail-dynamics",
+            "wheelrail-surface-io",
+        ],
     ),
     ("wheelrail-tests", &[]),
 ];

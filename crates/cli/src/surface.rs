@@ -6,10 +6,9 @@ use std::path::{Path, PathBuf};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use wheelrail_contact::topography::{
-    Amplitudes, AnalysisSettings, Form, LadderRung, Moments, Spectrum, SurfaceAnalysis,
-    analyse_areal, analyse_profile, synthesize_profile,
+    Amplitudes, LadderRung, Moments, Spectrum, synthesize_profile,
 };
-use wheelrail_surface_io::{Format, Holes, Loaded, Measurement, ReadOptions, Unit};
+use wheelrail_surface_io::{Loaded, ReadOptions, SurfaceReport, Unit, analyse, settings};
 
 use crate::output::{Failure, emit, print_json};
 use crate::say;
@@ -132,45 +131,6 @@ pub enum AmplitudeKind {
     Exact,
 }
 
-/// `wheelrail surface --json`: the headline numbers at the top level, then everything.
-#[derive(Serialize)]
-pub struct SurfaceReport {
-    /// The file, as given.
-    pub file: String,
-    /// SHA-256 of its bytes.
-    pub sha256: String,
-    /// The format read.
-    pub format: Format,
-    /// Missing heights filled.
-    pub holes: Holes,
-    /// m0 = σ² (m²), spectral, default processing.
-    pub m0: f64,
-    /// m2 (mean-square slope), spectral.
-    pub m2: f64,
-    /// m4 (m⁻²), spectral.
-    pub m4: f64,
-    /// α_B = m0 m4/m2².
-    pub bandwidth: f64,
-    /// η (m⁻²).
-    pub asperity_density_per_m2: f64,
-    /// β (m).
-    pub asperity_radius_m: f64,
-    /// σ = √m0 (m).
-    pub sigma_m: f64,
-    /// σ_s (m).
-    pub summit_sigma_m: f64,
-    /// y_s (m).
-    pub summit_offset_m: f64,
-    /// The finite-difference moments.
-    pub finite_difference: Moments,
-    /// Every statistic.
-    pub analysis: SurfaceAnalysis,
-    /// The caveats, as sentences.
-    pub warning_text: Vec<String>,
-    /// The scale-dependence caveat.
-    pub note: &'static str,
-}
-
 /// The largest synthetic profile the command line writes (points).
 const MAX_SYNTHETIC_POINTS: f64 = 1_048_576.0;
 
@@ -186,10 +146,6 @@ struct SynthReport {
     relative_sampling_std: Moments,
     hann_variance_factor: f64,
 }
-
-/// The scale-dependence caveat, printed with every result.
-pub const SCALE_NOTE: &str = "m2 and m4, and so eta and beta, depend on the sampling interval and \
-                              the cutoff: see the ladder, not one number";
 
 fn unit(flag: &str, v: &Option<String>) -> Result<Option<Unit>, Failure> {
     v.as_deref()
@@ -208,49 +164,6 @@ fn positive_um(flag: &str, v: Option<f64>) -> Result<Option<f64>, Failure> {
         ))),
         other => Ok(other.map(|x| x * UM_TO_M)),
     }
-}
-
-/// The form named by `--form`.
-pub fn parse_form(text: &str) -> Result<Form, String> {
-    match text.trim() {
-        "mean" => Ok(Form::Mean),
-        "line" => Ok(Form::Line),
-        "plane" => Ok(Form::Plane),
-        t => t
-            .strip_prefix("poly:")
-            .and_then(|d| d.parse::<u8>().ok())
-            .filter(|d| (1..=5).contains(d))
-            .map(Form::Polynomial)
-            .ok_or_else(|| format!("{t}: expected mean, line, plane or poly:N with N from 1 to 5")),
-    }
-}
-
-/// The processing settings of the flags (shared with the scenario key).
-pub fn settings(
-    form: Option<&str>,
-    cutoff_m: Option<f64>,
-    window: Option<&str>,
-) -> Result<AnalysisSettings, String> {
-    let mut s = AnalysisSettings::default();
-    if let Some(f) = form {
-        s.form = parse_form(f).map_err(|e| format!("form {e}"))?;
-    }
-    s.cutoff_m = cutoff_m;
-    match window {
-        None | Some("hann") => {}
-        Some("none") => s.window = wheelrail_contact::topography::Window::None,
-        Some(w) => return Err(format!("window {w}: expected hann or none")),
-    }
-    Ok(s)
-}
-
-/// Analyses a read measurement.
-pub fn analyse(loaded: &Loaded, s: &AnalysisSettings) -> Result<SurfaceAnalysis, String> {
-    match &loaded.measurement {
-        Measurement::Profile(p) => analyse_profile(p, s),
-        Measurement::Areal(a) => analyse_areal(a, s),
-    }
-    .map_err(|e| e.to_string())
 }
 
 /// Reads and parses a measurement file.
@@ -287,25 +200,7 @@ pub fn run(a: &SurfaceArgs) -> Result<(), Failure> {
     let loaded = load(file, &options)?;
     let analysis =
         analyse(&loaded, &s).map_err(|e| Failure::Input(format!("{}: {e}", file.display())))?;
-    let report = SurfaceReport {
-        file: file.display().to_string(),
-        sha256: loaded.sha256.clone(),
-        format: loaded.format,
-        holes: loaded.holes,
-        m0: analysis.spectral.m0,
-        m2: analysis.spectral.m2,
-        m4: analysis.spectral.m4,
-        bandwidth: analysis.gw.bandwidth,
-        asperity_density_per_m2: analysis.gw.asperity_density_per_m2,
-        asperity_radius_m: analysis.gw.asperity_radius_m,
-        sigma_m: analysis.gw.sigma_m,
-        summit_sigma_m: analysis.gw.summit_sigma_m,
-        summit_offset_m: analysis.gw.summit_offset_m,
-        finite_difference: analysis.finite_difference,
-        warning_text: analysis.warnings.iter().map(ToString::to_string).collect(),
-        analysis,
-        note: SCALE_NOTE,
-    };
+    let report = SurfaceReport::new(file.display().to_string(), &loaded, analysis);
     if let Some(dir) = &a.out {
         write(dir, a.force, &report)?;
     }
@@ -459,6 +354,7 @@ fn synthesize(a: &SurfaceArgs, kind: SpectrumKind) -> Result<(), Failure> {
                 .map_err(|e| Failure::Compute(format!("{}: cannot write: {e}", path.display())))?;
             let m = spectrum.profile_moments();
             let s = spectrum.profile_sampling(points as usize, dx);
+            let hann = wheelrail_contact::topography::HANN_VARIANCE_FACTOR.sqrt();
             if a.json {
                 return print_json(&SynthReport {
                     file: path.display().to_string(),
@@ -472,7 +368,7 @@ fn synthesize(a: &SurfaceArgs, kind: SpectrumKind) -> Result<(), Failure> {
                 });
             }
             emit(&format!(
-                "wrote {} points to {}: closed form m0 = {:.4e} m2, m2 = {:.4e}, m4 = {:.4e} 1/m2; relative sampling std {:.3}, {:.3}, {:.3}\n",
+                "wrote {} points to {}: closed form m0 = {:.4e} m2, m2 = {:.4e}, m4 = {:.4e} 1/m2; relative sampling std {:.3}, {:.3}, {:.3} (periodic record), {:.3}, {:.3}, {:.3} with the default Hann window\n",
                 points,
                 path.display(),
                 m.m0,
@@ -480,7 +376,10 @@ fn synthesize(a: &SurfaceArgs, kind: SpectrumKind) -> Result<(), Failure> {
                 m.m4,
                 s.relative_std.m0,
                 s.relative_std.m2,
-                s.relative_std.m4
+                s.relative_std.m4,
+                s.relative_std.m0 * hann,
+                s.relative_std.m2 * hann,
+                s.relative_std.m4 * hann
             ))
         }
         None => emit(&csv),
@@ -506,26 +405,16 @@ pub fn resolve_profile(
         .parent()
         .unwrap_or_else(|| Path::new("."))
         .join(&rel);
-    let loaded = load(&path, &ReadOptions::default()).map_err(|f| match f {
-        Failure::Input(m) => Failure::Input(format!("{origin}: surface.profile: {m}")),
-        other => other,
+    let bytes = std::fs::read(&path).map_err(|e| {
+        Failure::Input(format!(
+            "{origin}: surface.profile: {}: cannot read: {e}",
+            path.display()
+        ))
     })?;
     let cutoff_m = scenario.surface.cutoff_um.map(|c| c * UM_TO_M);
-    let s = settings(scenario.surface.form.as_deref(), cutoff_m, None)
-        .map_err(|e| Failure::Input(format!("{origin}: surface.{e}")))?;
-    let a = analyse(&loaded, &s)
-        .map_err(|e| Failure::Input(format!("{origin}: surface.profile {rel}: {e}")))?;
-    let surface = &mut scenario.surface;
-    surface.sigma_um = a.gw.sigma_m / UM_TO_M;
-    surface.asperity_density_per_m2 = a.gw.asperity_density_per_m2;
-    surface.asperity_radius_um = a.gw.asperity_radius_m / UM_TO_M;
-    surface.measured = Some(wheelrail_sweep::MeasuredSurface {
-        path: rel,
-        sha256: loaded.sha256,
-        sigma_um: surface.sigma_um,
-        asperity_density_per_m2: surface.asperity_density_per_m2,
-        asperity_radius_um: surface.asperity_radius_um,
-        bandwidth: a.gw.bandwidth,
-    });
+    let (sha256, gw) =
+        wheelrail_surface_io::measure(&bytes, cutoff_m, scenario.surface.form.as_deref())
+            .map_err(|(key, m)| Failure::Input(format!("{origin}: surface.{key} {rel}: {m}")))?;
+    scenario.surface.use_measured(rel, sha256, &gw);
     Ok(())
 }

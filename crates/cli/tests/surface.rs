@@ -315,6 +315,39 @@ fn an_x3p_scan_gives_the_areal_statistics() {
     let m2 = 2.0 * 0.16e-12 / 400e-12;
     assert!((f(&r, "m2") / m2 - 1.0).abs() < 0.1, "{}", f(&r, "m2"));
     assert!(r["analysis"]["summits"]["counted"]["count"].as_u64() > Some(0));
+    // the scan, named by a scenario, feeds the areal η, β and σ to the whole chain
+    let scenario = dir.join("scan.toml");
+    std::fs::write(
+        &scenario,
+        "[surface]\nprofile = \"scan.x3p\"\n\n[dynamics]\npoints = 5\nbackbone_points = 3\n",
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let o = wheelrail(&[
+        "run",
+        &scenario.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let results: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let run = &results["runs"][0];
+    let measured = &run["scenario"]["surface"]["measured"];
+    assert_eq!(measured["sha256"], r["sha256"]);
+    assert_eq!(measured["path"], "scan.x3p");
+    let same = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-12;
+    assert!(same(f(measured, "sigma_um") * 1e-6, f(&r, "sigma_m")));
+    assert!(same(
+        f(measured, "asperity_density_per_m2"),
+        f(&r, "asperity_density_per_m2")
+    ));
+    assert!(same(
+        f(measured, "asperity_radius_um") * 1e-6,
+        f(&r, "asperity_radius_m")
+    ));
+    assert!(run["characteristic"].is_object(), "{run}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -463,3 +463,56 @@ mod properties {
         }
     }
 }
+
+#[test]
+fn the_default_processing_is_unbiased_and_scatters_as_stated_over_an_ensemble() {
+    // The check record (σ = 0.4 µm, ℓ = 20 µm, 10 mm at 2 µm) under the default
+    // processing (line removal, Hann window) over 64 seeds: the mean relative error of each
+    // moment is zero within 3 standard errors (no bias from the window or the line), and the
+    // ensemble's standard deviation is the stated one, profile_sampling's exact periodic-record
+    // value times √(35/18) for the window, within the χ²(63) bounds at 99.9 % two-sided
+    // (√(33.6/63) = 0.73 to √(100.7/63) = 1.26).
+    let spectrum = gaussian();
+    let closed = spectrum.profile_moments();
+    let n = 5000;
+    let sampling = spectrum.profile_sampling(n, DX_M);
+    let settings = AnalysisSettings {
+        ladder_cutoffs_m: Vec::new(),
+        ..AnalysisSettings::default()
+    };
+    let seeds = 64u64;
+    let mut errors = [Vec::new(), Vec::new(), Vec::new()];
+    for seed in 1..=seeds {
+        let p = synthesize_profile(&spectrum, n, DX_M, seed, Amplitudes::Gaussian).unwrap();
+        let r = analyse_profile(&p, &settings).unwrap();
+        for (e, (got, want)) in errors.iter_mut().zip([
+            (r.spectral.m0, closed.m0),
+            (r.spectral.m2, closed.m2),
+            (r.spectral.m4, closed.m4),
+        ]) {
+            e.push(got / want - 1.0);
+        }
+    }
+    let s = sampling.relative_std;
+    for ((e, stated), name) in errors
+        .iter()
+        .zip([s.m0, s.m2, s.m4])
+        .zip(["m0", "m2", "m4"])
+    {
+        let count = e.len() as f64;
+        let mean = e.iter().sum::<f64>() / count;
+        let sd = (e.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (count - 1.0)).sqrt();
+        let stated = stated * HANN_VARIANCE_FACTOR.sqrt();
+        eprintln!("{name}: mean {mean:+.4}, sd {sd:.4}, stated {stated:.4}");
+        assert!(
+            mean.abs() < 3.0 * sd / count.sqrt(),
+            "{name}: bias {mean:+.4} beyond 3 standard errors ({:.4})",
+            sd / count.sqrt()
+        );
+        let ratio = sd / stated;
+        assert!(
+            (0.73..1.26).contains(&ratio),
+            "{name}: ensemble sd {sd:.4} vs stated {stated:.4}"
+        );
+    }
+}

@@ -25,8 +25,8 @@ use pythonize::{Depythonizer, pythonize};
 use serde::Serialize;
 use wheelrail_dynamics::DynamicsError;
 use wheelrail_sweep::{
-    OscillatorSpec, Problem, RunResult, Scenario, SweepError, backbone, characterize, curve, cusp,
-    frequency_response, harmonic_balance, load_share,
+    MeasuredSurface, OscillatorSpec, Problem, RunResult, Scenario, SweepError, backbone,
+    characterize, curve, cusp, frequency_response, harmonic_balance, load_share,
 };
 
 pyo3::create_exception!(
@@ -194,6 +194,8 @@ fn build_scenario(
     kwargs: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Scenario> {
     let base = PyDict::new(py);
+    // a measured profile is relative to the scenario file, or to the working directory
+    let mut dir = PathBuf::from(".");
     match scenario {
         None => {}
         Some(obj) if obj.is_none() => {}
@@ -208,6 +210,9 @@ fn build_scenario(
                         .map_or("?".to_owned(), |n| n.to_string())
                 ))
             })?;
+            if let Some(parent) = path.parent() {
+                dir = parent.to_path_buf();
+            }
             let loaded = py
                 .detach(|| Scenario::load(&path))
                 .map_err(|e| Failure::Input(None, one_line(&e.to_string())).into_py(py))?;
@@ -257,7 +262,28 @@ fn build_scenario(
             merge_one(&base, PyString::new(py, &section).as_any(), one.as_any())?;
         }
     }
-    let scenario: Scenario = serde_path_to_error::deserialize(&mut Depythonizer::from_object(
+    // `scenario()`'s dict carries what an earlier read measured to other processes
+    let surface = base
+        .get_item("surface")?
+        .and_then(|s| s.cast_into::<PyDict>().ok());
+    let measured = match &surface {
+        Some(s) => s.get_item("measured")?,
+        None => None,
+    };
+    if let (Some(s), Some(_)) = (&surface, &measured) {
+        s.del_item("measured")?;
+    }
+    let carried: Option<MeasuredSurface> = match measured {
+        Some(m) if !m.is_none() => Some(pythonize::depythonize(&m).map_err(|e| {
+            Failure::Input(
+                Some("surface.measured".to_owned()),
+                one_line(&e.to_string()),
+            )
+            .into_py(py)
+        })?),
+        _ => None,
+    };
+    let mut scenario: Scenario = serde_path_to_error::deserialize(&mut Depythonizer::from_object(
         base.as_any(),
     ))
     .map_err(|e| {
@@ -267,6 +293,34 @@ fn build_scenario(
     })?;
     let checked = scenario.clone();
     compute(py, move || checked.validate().map_err(Failure::from))?;
+    if let Some(rel) = scenario.surface.profile.clone() {
+        match carried {
+            Some(m) => scenario.surface.measured = Some(m),
+            None => {
+                let (cutoff_um, form) = (scenario.surface.cutoff_um, scenario.surface.form.clone());
+                let (sha256, gw) = compute(py, move || {
+                    let path = dir.join(&rel);
+                    let bytes = std::fs::read(&path).map_err(|e| {
+                        let m = format!("surface.profile: {}: cannot read: {e}", path.display());
+                        Failure::Input(Some("surface.profile".to_owned()), m)
+                    })?;
+                    wheelrail_surface_io::measure(
+                        &bytes,
+                        cutoff_um.map(|c| c * 1e-6),
+                        form.as_deref(),
+                    )
+                    .map_err(|(key, m)| {
+                        Failure::Input(
+                            Some(format!("surface.{key}")),
+                            format!("surface.{key} {rel}: {m}"),
+                        )
+                    })
+                })?;
+                let rel = scenario.surface.profile.clone().unwrap_or_default();
+                scenario.surface.use_measured(rel, sha256, &gw);
+            }
+        }
+    }
     Ok(scenario)
 }
 
@@ -390,6 +444,79 @@ fn characterize_py<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let s = build_scenario(py, scenario, keys)?;
     let r = compute(py, move || Ok(characterize(&Problem::new(&s)?)?))?;
+    to_py(py, &r)
+}
+
+/// surface(path, form=None, cutoff_um=None, window=None, dx_um=None, dy_um=None, x_unit=None,
+///         z_unit=None, ladder_um=None) -> dict
+///
+/// The statistics of a measured profile or scan (profile CSV, areal CSV matrix or ISO 25178-72
+/// .x3p): form removal (`form`: mean, line, plane or poly:N; default line, or plane for a
+/// scan), an optional Gaussian filter at `cutoff_um` (µm), the window (`hann` or `none`), the
+/// spectral moments m0 (m²), m2, m4 (m⁻²), the bandwidth, η (m⁻²), β (m), σ_s and y_s (m), a
+/// summit count and the cutoff ladder (`ladder_um`, µm; default the ISO 4288 cutoffs that fit).
+/// `dx_um`, `dy_um`, `x_unit`, `z_unit` state what the file does not. Returns
+/// `wheelrail surface FILE --json`'s object, key for key.
+#[pyfunction]
+#[pyo3(name = "surface", signature = (path, form=None, cutoff_um=None, window=None, dx_um=None,
+    dy_um=None, x_unit=None, z_unit=None, ladder_um=None))]
+#[allow(clippy::too_many_arguments)]
+fn surface_py<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    form: Option<String>,
+    cutoff_um: Option<f64>,
+    window: Option<String>,
+    dx_um: Option<f64>,
+    dy_um: Option<f64>,
+    x_unit: Option<String>,
+    z_unit: Option<String>,
+    ladder_um: Option<Vec<f64>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    use wheelrail_surface_io::{ReadOptions, SurfaceReport, Unit};
+    let input = |key: &str, m: String| Failure::Input(Some(key.to_owned()), m);
+    let um = |key: &'static str, v: Option<f64>| match v {
+        Some(x) if !(x.is_finite() && x > 0.0) => Err(input(
+            key,
+            format!("{key} = {}: must be finite and > 0", compact(x)),
+        )),
+        other => Ok(other.map(|x| x * 1e-6)),
+    };
+    let unit = |key: &'static str, v: Option<String>| {
+        v.map(|t| {
+            Unit::parse("the keyword", &t)
+                .map_err(|_| input(key, format!("{key} = {t:?}: expected m, mm, um or nm")))
+        })
+        .transpose()
+    };
+    let r = compute(py, move || {
+        let options = ReadOptions {
+            dx_m: um("dx_um", dx_um)?,
+            dy_m: um("dy_um", dy_um)?,
+            x_unit: unit("x_unit", x_unit)?,
+            z_unit: unit("z_unit", z_unit)?,
+        };
+        let mut s = wheelrail_surface_io::settings(
+            form.as_deref(),
+            um("cutoff_um", cutoff_um)?,
+            window.as_deref(),
+        )
+        .map_err(|e| input(e.split(' ').next().unwrap_or("form"), e.clone()))?;
+        if let Some(ladder) = ladder_um {
+            s.ladder_cutoffs_m = ladder
+                .into_iter()
+                .map(|c| um("ladder_um", Some(c)).map(|c| c.unwrap_or_default()))
+                .collect::<Result<_, _>>()?;
+        }
+        let shown = path.display().to_string();
+        let bytes = std::fs::read(&path)
+            .map_err(|e| input("path", format!("{shown}: cannot read: {e}")))?;
+        let loaded = wheelrail_surface_io::read(&bytes, &options)
+            .map_err(|e| input("path", format!("{shown}: {e}")))?;
+        let analysis = wheelrail_surface_io::analyse(&loaded, &s)
+            .map_err(|e| input("path", format!("{shown}: {e}")))?;
+        Ok(SurfaceReport::new(shown, &loaded, analysis))
+    })?;
     to_py(py, &r)
 }
 
@@ -647,6 +774,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(load_share_py, m)?)?;
     m.add_function(wrap_pyfunction!(characterize_py, m)?)?;
+    m.add_function(wrap_pyfunction!(surface_py, m)?)?;
     m.add_function(wrap_pyfunction!(backbone_py, m)?)?;
     m.add_function(wrap_pyfunction!(frc_py, m)?)?;
     m.add_function(wrap_pyfunction!(cusp_py, m)?)?;

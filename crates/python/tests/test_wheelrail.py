@@ -208,3 +208,74 @@ def test_two_threads_compute_at_once():
     # held, the second thread could not have started Python code during the first's call, and
     # the thread start above is immediate)
     assert b0 < a1 - 0.25 * (a1 - a0), spans
+
+
+def _synthetic_profile(path, seed=1, n=4000, dx=2e-6, sigma=0.4e-6, ell=20e-6):
+    """A seeded Gaussian-correlated profile (white noise smoothed by a Gaussian kernel), x_m,z_m."""
+    rng = np.random.default_rng(seed)
+    w = rng.standard_normal(n + 200)
+    t = np.arange(-100, 101) * dx
+    z = np.convolve(w, np.exp(-2 * t**2 / ell**2), mode="valid")[:n]
+    z *= sigma / z.std()
+    x = np.arange(n) * dx
+    path.write_text("x_m,z_m\n" + "".join(f"{float(a)!r},{float(b)!r}\n" for a, b in zip(x, z)))
+    return path
+
+
+def test_surface_is_the_cli_object(cli, tmp_path):
+    p = str(_synthetic_profile(tmp_path / "profile.csv"))
+    py = wheelrail.surface(p)
+    assert py == cli.json("surface", p)
+    for key in ["m0", "m2", "m4", "bandwidth", "asperity_density_per_m2", "asperity_radius_m", "summit_sigma_m", "summit_offset_m"]:
+        assert py[key] > 0 or key == "summit_offset_m"
+    filtered = wheelrail.surface(p, form="poly:2", cutoff_um=250, window="none", ladder_um=[80, 250])
+    assert filtered == cli.json("surface", p, "--form", "poly:2", "--cutoff-um", "250", "--window", "none", "--ladder-um", "80,250")
+
+
+def test_surface_of_a_sinusoid_has_its_moments_exactly(tmp_path):
+    # z = A sin(kx) on 37 whole periods, mean removed, no window: m_n = A² k^n / 2 (closed form)
+    n, dx, a = 4096, 1e-6, 0.3e-6
+    k = 2 * np.pi * 37 / (n * dx)
+    x = np.arange(n) * dx
+    p = tmp_path / "sine.csv"
+    p.write_text("x_m,z_m\n" + "".join(f"{float(u)!r},{float(a * np.sin(k * u))!r}\n" for u in x))
+    r = wheelrail.surface(str(p), form="mean", window="none")
+    for key, power in [("m0", 0), ("m2", 2), ("m4", 4)]:
+        assert r[key] == pytest.approx(a * a * k**power / 2, rel=1e-9)
+
+
+def test_surface_errors_name_the_argument(tmp_path):
+    empty = tmp_path / "empty.csv"
+    empty.write_text("")
+    with pytest.raises(wheelrail.ScenarioError) as e:
+        wheelrail.surface(str(empty))
+    assert e.value.key == "path" and "\n" not in str(e.value) and "empty.csv" in str(e.value)
+    p = str(_synthetic_profile(tmp_path / "profile.csv"))
+    for kwargs, key in [({"cutoff_um": -1.0}, "cutoff_um"), ({"form": "cubic"}, "form"), ({"window": "flat"}, "window"), ({"z_unit": "inch"}, "z_unit")]:
+        with pytest.raises(wheelrail.ScenarioError) as e:
+            wheelrail.surface(p, **kwargs)
+        assert e.value.key == key, (kwargs, str(e.value))
+
+
+def test_a_scenario_with_a_profile_uses_the_measured_surface(cli, tmp_path):
+    p = _synthetic_profile(tmp_path / "profile.csv")
+    measured = wheelrail.surface(str(p))
+    toml = tmp_path / "measured.toml"
+    toml.write_text('[surface]\nprofile = "profile.csv"\n\n[dynamics]\npoints = 5\nbackbone_points = 3\n')
+    # a TOML file's profile is relative to the file, as for `wheelrail run`
+    py = wheelrail.run_scenario(str(toml))
+    out = tmp_path / "out"
+    cli("run", str(toml), "--out", str(out), "--quiet")
+    entry = json.loads((out / "results.json").read_text())["runs"][0]
+    assert py == entry
+    surface = py["scenario"]["surface"]
+    assert surface["measured"]["sha256"] == measured["sha256"]
+    assert surface["sigma_um"] * 1e-6 == pytest.approx(measured["sigma_m"], rel=1e-12)
+    assert surface["asperity_density_per_m2"] == pytest.approx(measured["asperity_density_per_m2"], rel=1e-12)
+    # scenario()'s dict carries what was measured to another process: the file is not read again
+    full = wheelrail.scenario(str(toml))
+    p.unlink()
+    assert wheelrail.run_scenario(full) == py
+    with pytest.raises(wheelrail.ScenarioError) as e:
+        wheelrail.run_scenario(str(toml))
+    assert e.value.key == "surface.profile"

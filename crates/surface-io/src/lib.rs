@@ -34,6 +34,7 @@
 pub struct ReadmeDoctests;
 
 mod error;
+mod report;
 mod units;
 mod x3p;
 
@@ -42,6 +43,7 @@ use sha2::{Digest, Sha256};
 use wheelrail_contact::topography::{Areal, Profile};
 
 pub use error::ReadError;
+pub use report::{SCALE_NOTE, SurfaceReport, analyse, measure, parse_form, settings};
 pub use units::Unit;
 pub use x3p::{read_x3p, write_x3p};
 

@@ -317,20 +317,22 @@ impl Problem {
     /// [`SweepError::MissingScenarioValue`] naming the first offending key.
     pub fn new(scenario: &Scenario) -> Result<Self, SweepError> {
         let s = scenario;
-        let sigma_um = checked(positive, "surface.sigma_um", s.surface.sigma_um)?;
-        let density = checked(
-            positive,
+        if s.surface.profile.is_some() && s.surface.measured.is_none() {
+            return Err(SweepError::MissingScenarioValue {
+                key: "surface.profile",
+                reason: "the profile has not been read: SurfaceSpec::use_measured with \
+                         wheelrail_surface_io::measure (the command line and Python do)",
+            });
+        }
+        let pos = |key: &'static str, value: f64| checked(positive, key, value);
+        let sigma_um = pos("surface.sigma_um", s.surface.sigma_um)?;
+        let density = pos(
             "surface.asperity_density_per_m2",
             s.surface.asperity_density_per_m2,
         )?;
-        let radius_um = checked(
-            positive,
-            "surface.asperity_radius_um",
-            s.surface.asperity_radius_um,
-        )?;
+        let radius_um = pos("surface.asperity_radius_um", s.surface.asperity_radius_um)?;
         let m = &s.materials;
-        let e1 = checked(
-            positive,
+        let e1 = pos(
             "materials.wheel_youngs_modulus_pa",
             m.wheel_youngs_modulus_pa,
         )?;
@@ -339,11 +341,7 @@ impl Problem {
             "materials.wheel_poisson_ratio",
             m.wheel_poisson_ratio,
         )?;
-        let e2 = checked(
-            positive,
-            "materials.rail_youngs_modulus_pa",
-            m.rail_youngs_modulus_pa,
-        )?;
+        let e2 = pos("materials.rail_youngs_modulus_pa", m.rail_youngs_modulus_pa)?;
         let nu2 = checked(
             poisson_ratio,
             "materials.rail_poisson_ratio",
@@ -366,12 +364,11 @@ impl Problem {
         let medium = match &o.medium {
             MediumSpec::Preset(p) => p.medium(),
             MediumSpec::Custom(c) => {
-                checked(
-                    positive,
+                pos(
                     "operation.medium.inlet_viscosity_pa_s",
                     c.inlet_viscosity_pa_s,
                 )?;
-                checked(positive, "operation.medium.density_kg_m3", c.density_kg_m3)?;
+                pos("operation.medium.density_kg_m3", c.density_kg_m3)?;
                 checked(
                     non_negative,
                     "operation.medium.pressure_viscosity_per_pa",
@@ -393,11 +390,7 @@ impl Problem {
                             "operation.medium.temperature_viscosity_per_k",
                             beta,
                         )?,
-                        checked(
-                            positive,
-                            "operation.medium.thermal_conductivity_w_per_m_k",
-                            k,
-                        )?,
+                        pos("operation.medium.thermal_conductivity_w_per_m_k", k)?,
                     )?,
                     _ => m,
                 }

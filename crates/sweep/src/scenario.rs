@@ -10,6 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 use wheelrail_adhesion::AdhesionKeys;
+use wheelrail_contact::topography::GwParameters;
 use wheelrail_dynamics::{Integrator, ModelKind};
 use wheelrail_lubrication::{CharacteristicSettings, DampingModel, MediumPreset, Z0Rule};
 
@@ -115,7 +116,7 @@ pub struct SurfaceSpec {
 }
 
 /// The statistics of a measured profile that replaced a scenario's σ, η and β.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MeasuredSurface {
     /// The file, as the scenario names it.
     pub path: String,
@@ -129,6 +130,25 @@ pub struct MeasuredSurface {
     pub asperity_radius_um: f64,
     /// Bandwidth α_B = m0 m4/m2².
     pub bandwidth: f64,
+}
+
+impl SurfaceSpec {
+    /// Replaces σ, η and β with those measured on `path` (its bytes' `sha256`) and records them.
+    pub fn use_measured(&mut self, path: String, sha256: String, gw: &GwParameters) {
+        let (sigma_um, asperity_radius_um) = (gw.sigma_m / 1e-6, gw.asperity_radius_m / 1e-6);
+        let asperity_density_per_m2 = gw.asperity_density_per_m2;
+        (self.sigma_um, self.asperity_density_per_m2) = (sigma_um, asperity_density_per_m2);
+        self.asperity_radius_um = asperity_radius_um;
+        let bandwidth = gw.bandwidth;
+        self.measured = Some(MeasuredSurface {
+            path,
+            sha256,
+            sigma_um,
+            asperity_density_per_m2,
+            asperity_radius_um,
+            bandwidth,
+        });
+    }
 }
 
 impl Default for SurfaceSpec {
@@ -587,7 +607,13 @@ impl Scenario {
                 reason: "must be finite and > 0".to_owned(),
             });
         }
-        for s in self.expand()? {
+        for mut s in self.expand()? {
+            // an unread profile is checked when it is read: its values replace σ, η and β
+            s.surface.profile = s
+                .surface
+                .profile
+                .take()
+                .filter(|_| s.surface.measured.is_some());
             crate::Problem::new(&s)?;
         }
         Ok(())

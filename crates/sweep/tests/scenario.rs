@@ -146,3 +146,26 @@ fn every_scenario_file_of_the_repository_is_valid() {
     }
     assert!(count >= 5, "found {count} scenario files");
 }
+
+#[test]
+fn a_profile_is_used_only_once_read() {
+    // a file's `profile` passes validation (it is checked when read) but a problem built from
+    // it unread is refused: σ, η and β would silently be the defaults
+    let s = Scenario::from_toml_str("[surface]\nprofile = \"scan.x3p\"\n", "t.toml").unwrap();
+    let e = wheelrail_sweep::Problem::new(&s).unwrap_err();
+    assert_eq!(e.key(), Some("surface.profile"), "{e}");
+    let mut read = s.clone();
+    let gw =
+        wheelrail_contact::topography::gw_parameters(&wheelrail_contact::topography::Moments {
+            m0: 0.16e-12,
+            m2: 8e-4,
+            m4: 1.2e7,
+        })
+        .unwrap();
+    read.surface
+        .use_measured("scan.x3p".to_owned(), "00".to_owned(), &gw);
+    assert!(wheelrail_sweep::Problem::new(&read).is_ok());
+    let m = read.surface.measured.as_ref().unwrap();
+    assert_eq!(m.sigma_um.to_bits(), read.surface.sigma_um.to_bits());
+    assert!((m.sigma_um - 0.4).abs() < 1e-12);
+}

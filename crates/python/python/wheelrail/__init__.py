@@ -36,6 +36,7 @@ from ._native import (
     run_scenario,
     scenario,
     scenario_hash,
+    surface,
 )
 
 __version__: str = _native.__version__
@@ -55,6 +56,7 @@ __all__ = [
     "run_scenario",
     "scenario",
     "scenario_hash",
+    "surface",
 ]
 
 

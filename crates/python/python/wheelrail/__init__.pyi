@@ -14,6 +14,7 @@ from ._native import (
     run_scenario as run_scenario,
     scenario as scenario,
     scenario_hash as scenario_hash,
+    surface as surface,
 )
 
 __version__: str

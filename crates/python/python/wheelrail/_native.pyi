@@ -25,6 +25,21 @@ def characterize(scenario: Scenario = None, **keys: Any) -> Report:
     (``["stiffness_fit"]["alpha"]["value"]``), the damping law C_t = c z^n + b (N·s/m), the static
     equilibrium and zeta1, zeta2. ``wheelrail characterize --json``'s object."""
 
+def surface(
+    path: Union[str, "PathLike[str]"],
+    form: Optional[str] = None,
+    cutoff_um: Optional[float] = None,
+    window: Optional[str] = None,
+    dx_um: Optional[float] = None,
+    dy_um: Optional[float] = None,
+    x_unit: Optional[str] = None,
+    z_unit: Optional[str] = None,
+    ladder_um: Optional[List[float]] = None,
+) -> Report:
+    """Surface statistics of a measured profile or scan (CSV, .x3p): m0 (m^2), m2, m4 (1/m^2),
+    the bandwidth, eta (1/m^2), beta (m), sigma_s and y_s (m), a summit count and a cutoff
+    ladder (um). ``wheelrail surface FILE --json``'s object."""
+
 def backbone(alpha: float, beta_n: float = 1.0, scenario: Scenario = None, **keys: Any) -> Report:
     """Omega0 (–) against Z0 (–): Eq. 36 and the numerical backbone (keys z0_max,
     backbone_points). ``wheelrail backbone --json``'s object."""
