@@ -175,9 +175,9 @@ pub enum Mode {
 /// Settings of a calibration.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct CalibrationSettings {
-    /// Starts: the base scenario's values first, then a Halton set in the box.
+    /// Starts: the base scenario's values first, then Sobol points in the box.
     pub starts: usize,
-    /// Offset of the Halton set (different seeds give different start sets).
+    /// Offset into the Sobol sequence (different seeds give different start sets).
     pub seed: u64,
     /// The α error that costs as much as one decade of k (weights of the least squares).
     pub alpha_scale: f64,

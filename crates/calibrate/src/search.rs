@@ -190,15 +190,18 @@ fn u_of_x(free: &[Free], x: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// The radical inverse of `i` in base `b` (the Halton sequence's coordinate).
-fn radical_inverse(mut i: u64, b: u64) -> f64 {
-    let (mut f, mut r) = (1.0, 0.0);
-    while i > 0 {
-        f /= b as f64;
-        r += f * (i % b) as f64;
-        i /= b;
-    }
-    r
+/// `count` points of the Sobol sequence in `dims` dimensions (Joe & Kuo's direction numbers,
+/// Gray-code order), from point `offset + 1` on: the origin, point 0, is never used, and
+/// different offsets give different start sets.
+pub(crate) fn sobol_points(dims: usize, offset: u64, count: usize) -> Vec<Vec<f64>> {
+    let params = sobol::params::JoeKuoD6::minimal();
+    let skip = usize::try_from(offset)
+        .unwrap_or(usize::MAX)
+        .saturating_add(1);
+    sobol::Sobol::<f64>::new(dims, &params)
+        .skip(skip)
+        .take(count)
+        .collect()
 }
 
 /// The same value as given (targets are grouped by the σ and speed they were given with).
@@ -209,17 +212,18 @@ pub(crate) fn same(a: f64, b: f64) -> bool {
 /// The residual of every target where the chain fails: far above any cost a solved point has.
 const BARRIER: f64 = 1e4;
 
-const PRIMES: [u64; 16] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53];
+/// The most free parameters a start set is drawn for.
+const MAX_FREE: usize = 16;
 
 /// Calibrates `params` of `base` against `targets`.
 ///
 /// Start 0 is the base scenario's values (clamped into the box), so the calibrated cost is never
-/// above the cost there; the others are the Halton points `seed + 1 …` in the box. Starts run in
+/// above the cost there; the others are the Sobol points `seed + 1 …` in the box. Starts run in
 /// parallel; the result is the same whatever the thread count (ties go to the lower index).
 ///
 /// # Errors
 /// [`SweepError::InvalidScenario`] for an empty target or parameter list, no start, or more
-/// free parameters than the Halton set has bases. A start that fails is reported in
+/// free parameters than 16. A start that fails is reported in
 /// [`Calibration::starts`] with its one-line reason; when every start fails, or the optimum
 /// cannot be re-evaluated, [`SweepError::Calibration`] with the reason.
 pub fn calibrate(
@@ -248,7 +252,7 @@ pub fn calibrate(
         return Err(invalid("calibrate.starts", 0.0, "at least one start"));
     }
     let free = free_parameters(params, mode, targets);
-    if free.len() > PRIMES.len() {
+    if free.len() > MAX_FREE {
         return Err(invalid(
             "calibrate.params",
             free.len() as f64,
@@ -270,14 +274,13 @@ pub fn calibrate(
         })
         .collect();
     let mut initial: Vec<Vec<f64>> = vec![x_base.clone()];
-    for i in 1..settings.starts {
-        let h = settings.seed.wrapping_add(i as u64);
+    for u in sobol_points(free.len(), settings.seed, settings.starts - 1) {
         initial.push(
             free.iter()
-                .enumerate()
-                .map(|(d, f)| {
+                .zip(u)
+                .map(|(f, u)| {
                     let (lo, hi) = f.param.x_box();
-                    lo + (hi - lo) * radical_inverse(h, PRIMES[d])
+                    lo + (hi - lo) * u
                 })
                 .collect(),
         );
@@ -480,4 +483,38 @@ fn x_jacobian(
     Ok((0..r0.len())
         .map(|i| cols.iter().map(|c| c[i]).collect())
         .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sobol_points;
+
+    #[test]
+    fn the_start_set_is_the_sobol_sequence() {
+        // the first Sobol points in Gray-code order (Antonov & Saleev; Joe & Kuo's first two
+        // dimensions have m = 1 and m = 1, 3): dimension 1 is van der Corput's 1/2, 3/4, 1/4,
+        // 3/8, …, dimension 2 is 1/2, 1/4, 3/4, 3/8, …
+        let p = sobol_points(2, 0, 4);
+        let want: [[f64; 2]; 4] = [[0.5, 0.5], [0.75, 0.25], [0.25, 0.75], [0.375, 0.375]];
+        for (got, want) in p.iter().zip(want) {
+            assert_eq!(got[0].to_bits(), want[0].to_bits(), "{p:?}");
+            assert_eq!(got[1].to_bits(), want[1].to_bits(), "{p:?}");
+        }
+        // the offset skips points; the set fills the cube evenly: every one of the 16 cells of
+        // a 4 × 4 grid of [0, 1)² holds one of the first 16 points (a (0, m, 2)-net)
+        assert_eq!(sobol_points(2, 1, 1)[0], p[1]);
+        let mut cells = [0u32; 16];
+        let mut net = vec![vec![0.0, 0.0]];
+        net.extend(sobol_points(2, 0, 15));
+        for u in &net {
+            cells[(u[0] * 4.0) as usize * 4 + (u[1] * 4.0) as usize] += 1;
+        }
+        assert!(cells.iter().all(|&c| c == 1), "{cells:?}");
+        // 16 dimensions, the most a calibration frees
+        assert!(
+            sobol_points(16, 0, 64)
+                .iter()
+                .all(|u| u.len() == 16 && u.iter().all(|x| (0.0..1.0).contains(x)))
+        );
+    }
 }

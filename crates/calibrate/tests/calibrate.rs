@@ -203,7 +203,7 @@ fn a_damping_index_target_is_recovered() {
 
 /// Closed loop on the cusp of bistability (Fig. 10's kind of target): the cusp's F_n of the
 /// chain at σ = 0.5 µm, 200 km/h with a solid loss factor η_c = 0.02, computed here by
-/// harmonic balance, is recovered with η_c free from a Halton start.
+/// harmonic balance, is recovered with η_c free from a Sobol start.
 #[test]
 fn a_cusp_target_is_recovered() {
     let mut truth = Scenario::default();

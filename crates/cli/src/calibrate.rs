@@ -46,10 +46,10 @@ pub struct CalibrateArgs {
     /// shared (one surface for every case) or per-roughness (η and β free for each σ).
     #[arg(long, value_name = "MODE", default_value = "shared")]
     mode: String,
-    /// Starts: the base scenario's values, then Halton points in the box (at most 4096).
+    /// Starts: the base scenario's values, then Sobol points in the box (at most 4096).
     #[arg(long, value_name = "N", default_value_t = 16)]
     starts: usize,
-    /// Offset of the Halton start set (–).
+    /// Offset into the Sobol sequence of the start set (–).
     #[arg(long, value_name = "N", default_value_t = 0)]
     seed: u64,
     /// The α error that costs as much as one decade of k (–).

@@ -160,9 +160,9 @@ pub struct Committed {
     pub params: Vec<String>,
     /// Their calibrated values (the keys' units).
     pub values: Vec<f64>,
-    /// The starts and the Halton offset.
+    /// The starts and the Sobol offset.
     pub starts: usize,
-    /// The Halton offset of the start set.
+    /// The Sobol offset of the start set.
     pub seed: u64,
     /// The index of the best start (0: the defaults).
     pub best_start: usize,
@@ -179,7 +179,7 @@ pub struct Committed {
     pub trend: (usize, usize, f64, Vec<f64>),
 }
 
-/// The settings of the committed calibration with `starts` starts from Halton offset `seed`.
+/// The settings of the committed calibration with `starts` starts from Sobol offset `seed`.
 pub fn track_c_settings(starts: usize, seed: u64) -> CalibrationSettings {
     CalibrationSettings {
         starts,
