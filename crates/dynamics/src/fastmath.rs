@@ -116,6 +116,61 @@ impl PowTable {
         }
     }
 
+    /// [`PowTable::pow`] of every lane of `s`, bit for bit, in a form the compiler vectorises.
+    #[inline(always)]
+    pub(crate) fn pow_lanes<const L: usize>(&self, s: &[f64; L]) -> [f64; L] {
+        self.lanes(s, |p, series| p + p * series, |x| self.pow(x))
+    }
+
+    /// [`PowTable::pow_m1`] of every lane of `s`, bit for bit, in a form the compiler vectorises.
+    #[inline(always)]
+    pub(crate) fn pow_m1_lanes<const L: usize>(&self, s: &[f64; L]) -> [f64; L] {
+        self.lanes(s, |p, series| (p - 1.0) + p * series, |x| self.pow_m1(x))
+    }
+
+    /// `finish(p, series)` of [`PowTable::cell`] for every lane of `s`: the table lookup and series
+    /// run branch-free over all lanes (an index outside the table is clamped to a valid cell), and
+    /// only when some lane lies outside the table are those lanes recomputed by `scalar`, the
+    /// one-value function whose in-table branch `finish` is.
+    #[inline(always)]
+    fn lanes<const L: usize>(
+        &self,
+        s: &[f64; L],
+        finish: impl Fn(f64, f64) -> f64,
+        scalar: impl Fn(f64) -> f64,
+    ) -> [f64; L] {
+        let mut out = [0.0; L];
+        let Some(last) = self.cells.len().checked_sub(1) else {
+            for (o, &x) in out.iter_mut().zip(s) {
+                *o = scalar(x);
+            }
+            return out;
+        };
+        let cells = &self.cells[..=last];
+        let [c1, c2, c3, c4, c5] = self.binomial;
+        let mut outside = false;
+        for l in 0..L {
+            let bits = s[l].to_bits();
+            let i = (bits >> SHIFT).wrapping_sub(BASE) as usize;
+            outside |= i > last;
+            let [p, inv] = cells[i.min(last)];
+            // The operations of `cell`, in the same order.
+            let r = (s[l] - node_of(bits)) * inv;
+            let r2 = r * r;
+            let low = c1 * r + r2 * (c2 + c3 * r);
+            let high = (r2 * r2) * (c4 + c5 * r);
+            out[l] = finish(p, low + high);
+        }
+        if outside {
+            for (o, &x) in out.iter_mut().zip(s) {
+                if (x.to_bits() >> SHIFT).wrapping_sub(BASE) as usize > last {
+                    *o = scalar(x);
+                }
+            }
+        }
+        out
+    }
+
     /// `s^n − 1` for `s > 0`, without cancellation beyond the rounding of `s` itself near `s = 1`
     /// (`p − 1` is exact there by Sterbenz' lemma).
     #[inline(always)]
@@ -187,6 +242,25 @@ mod tests {
             }
         }
         assert_eq!(PowTable::new(0.0).pow_m1(1.7).to_bits(), 0.0f64.to_bits());
+    }
+
+    #[test]
+    fn the_lane_forms_give_the_one_value_bits_in_and_outside_the_table() {
+        let s: [f64; 8] = [0.3, 1.0, 1.7, 1e-6, 16.0, 0.999_999, -0.5, f64::NAN];
+        for n in [-0.2204, 4.076, 0.0, 9.0] {
+            let t = PowTable::new(n);
+            for ((x, y), y1) in s.iter().zip(t.pow_lanes(&s)).zip(t.pow_m1_lanes(&s)) {
+                assert_eq!(y.to_bits(), t.pow(*x).to_bits(), "n = {n}, s = {x}");
+                assert_eq!(y1.to_bits(), t.pow_m1(*x).to_bits(), "n = {n}, s = {x}");
+            }
+            // every lane inside the table (the branch-free path alone)
+            let inside: [f64; 4] = std::array::from_fn(|l| 0.3 + 0.35 * l as f64);
+            let (p, p1) = (t.pow_lanes(&inside), t.pow_m1_lanes(&inside));
+            for (l, x) in inside.iter().enumerate() {
+                assert_eq!(p[l].to_bits(), t.pow(*x).to_bits(), "n = {n}, s = {x}");
+                assert_eq!(p1[l].to_bits(), t.pow_m1(*x).to_bits(), "n = {n}, s = {x}");
+            }
+        }
     }
 
     #[test]

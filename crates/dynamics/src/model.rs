@@ -65,6 +65,22 @@ pub trait Oscillator {
     fn g_and_jacobian(&self, z: f64, v: f64) -> (f64, f64, f64) {
         (self.g(z, v), self.dg_dz(z, v), self.dg_dv(z, v))
     }
+
+    /// `g` at each of `L` states `(z[l], v[l])`, for the batched integrators. An override must
+    /// give the bits of [`Oscillator::g`] lane by lane; it exists so that a model whose `g`
+    /// branches (a table lookup, a fallback) can be written as loops over the lanes that the
+    /// compiler vectorises. The default calls `g` per lane.
+    #[inline(always)]
+    fn g_lanes<const L: usize>(&self, z: &[f64; L], v: &[f64; L]) -> [f64; L]
+    where
+        Self: Sized,
+    {
+        let mut g = [0.0; L];
+        for l in 0..L {
+            g[l] = self.g(z[l], v[l]);
+        }
+        g
+    }
 }
 
 impl<M: Oscillator + ?Sized> Oscillator for &M {
@@ -277,6 +293,25 @@ impl Oscillator for TaylorModel {
         early + (self.c2 * v) * self.damping_factor(1.0 + z)
     }
 
+    #[inline(always)]
+    fn g_lanes<const L: usize>(&self, z: &[f64; L], v: &[f64; L]) -> [f64; L]
+    where
+        Self: Sized,
+    {
+        // `g`'s operations, stage by stage over the lanes, with the lane form of the table.
+        let mut s = [0.0; L];
+        for l in 0..L {
+            s[l] = 1.0 + z[l];
+        }
+        let p = self.damping_pow.pow_lanes(&s);
+        let mut g = [0.0; L];
+        for l in 0..L {
+            let early = z[l] * (1.0 + z[l] * (self.a2 + z[l] * self.a3)) + self.c1 * v[l];
+            g[l] = early + (self.c2 * v[l]) * p[l];
+        }
+        g
+    }
+
     #[inline]
     fn dg_dz(&self, z: f64, v: f64) -> f64 {
         let n = self.params.damping_index;
@@ -377,6 +412,30 @@ impl Oscillator for FullModel {
         }
     }
 
+    #[inline(always)]
+    fn g_lanes<const L: usize>(&self, z: &[f64; L], v: &[f64; L]) -> [f64; L]
+    where
+        Self: Sized,
+    {
+        // Both branches of `g` for every lane, then the one the lane's regime takes (the
+        // contact branch's table values of a separated lane are computed and discarded).
+        let mut s = [0.0; L];
+        for l in 0..L {
+            s[l] = 1.0 + z[l];
+        }
+        let p = self.damping_pow.pow_lanes(&s);
+        let q = self.stiffness_pow.pow_m1_lanes(&s);
+        let mut g = [0.0; L];
+        for l in 0..L {
+            let linear = (1.0 - self.params.beta_n) * z[l];
+            let contact =
+                (linear + self.c1 * v[l]) + (self.c2 * v[l]) * p[l] + self.b_over_a * q[l];
+            let separated = self.cs * v[l] + linear - self.b_over_a;
+            g[l] = if s[l] > 0.0 { contact } else { separated };
+        }
+        g
+    }
+
     #[inline]
     fn dg_dz(&self, z: f64, v: f64) -> f64 {
         let PowerLawParams {
@@ -466,6 +525,16 @@ impl Oscillator for PowerLawModel {
         match self {
             PowerLawModel::Taylor(m) => m.g(z, v),
             PowerLawModel::Full(m) => m.g(z, v),
+        }
+    }
+    #[inline(always)]
+    fn g_lanes<const L: usize>(&self, z: &[f64; L], v: &[f64; L]) -> [f64; L]
+    where
+        Self: Sized,
+    {
+        match self {
+            PowerLawModel::Taylor(m) => m.g_lanes(z, v),
+            PowerLawModel::Full(m) => m.g_lanes(z, v),
         }
     }
     #[inline]

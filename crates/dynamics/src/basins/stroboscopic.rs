@@ -6,7 +6,11 @@
 //! (`integrate::rk4_step`), so a state advanced in a lane ends on the same bits as the state
 //! advanced alone (tested). The lane path is faster because `LANES` independent states interleave:
 //! the scalar step is bound by the latency of its dependency chain (each stage waits for the
-//! previous force), the lanes by throughput.
+//! previous force), the lanes by throughput. The force comes from the model's `g_lanes`, whose
+//! table lookup has no per-lane branch, so the loops over the lanes vectorise; on x86-64 CPUs
+//! with AVX2 and FMA (detected at run time) the kernel runs a build for those features, 4 lanes per
+//! vector instead of SSE2's 2. Neither build fuses `a * b + c` (Rust never contracts it, and no
+//! `mul_add` is written), so both give the scalar map's bits (tested).
 
 use rayon::prelude::*;
 
@@ -58,6 +62,20 @@ pub struct Stroboscopic<'a, M> {
     h: f64,
     /// `F cos(πm/N)` for `m = 0..=2N`.
     forcing: Vec<f64>,
+    /// The CPU has AVX2 and FMA: the lane kernel runs its 4-wide build.
+    wide: bool,
+}
+
+/// Whether the running CPU has AVX2 and FMA (the lane kernel's wide build).
+fn wide_lanes_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
 }
 
 impl<'a, M: Oscillator> Stroboscopic<'a, M> {
@@ -80,6 +98,7 @@ impl<'a, M: Oscillator> Stroboscopic<'a, M> {
             steps: n,
             h: std::f64::consts::TAU / omega / n as f64,
             forcing,
+            wide: wide_lanes_available(),
         }
     }
 
@@ -127,9 +146,40 @@ impl<'a, M: Oscillator> Stroboscopic<'a, M> {
         Some(s)
     }
 
-    /// One period of every lane of `c` (the lane kernel).
-    #[inline(never)]
+    /// One period of every lane of `c` (the lane kernel): the AVX2 build when the CPU has it, the
+    /// portable one otherwise (the same bits: neither contracts `a * b + c` into an FMA).
     pub(crate) fn period_lanes(&self, c: &mut Lanes) {
+        #[cfg(target_arch = "x86_64")]
+        if self.wide {
+            // SAFETY: `wide` is set only when the running CPU reports AVX2 and FMA
+            // (`wide_lanes_available`), the features `period_lanes_wide` is compiled for.
+            #[allow(unsafe_code)]
+            unsafe {
+                self.period_lanes_wide(c);
+            }
+            return;
+        }
+        self.period_lanes_portable(c);
+    }
+
+    /// The lane kernel for the baseline target (SSE2 on x86-64: 2 lanes per vector).
+    #[inline(never)]
+    fn period_lanes_portable(&self, c: &mut Lanes) {
+        self.period_lanes_body(c);
+    }
+
+    /// The lane kernel compiled for AVX2 and FMA, so the loops over the lanes run 4 per vector.
+    /// No `mul_add` is written, so enabling FMA leaves the rounding of every operation as it is.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    #[inline(never)]
+    fn period_lanes_wide(&self, c: &mut Lanes) {
+        self.period_lanes_body(c);
+    }
+
+    /// One period of every lane of `c`: inlined into each build.
+    #[inline(always)]
+    fn period_lanes_body(&self, c: &mut Lanes) {
         let h = self.h;
         let hh = 0.5 * h;
         let (c3, c4, c6, h6) = (0.25 * h * h, 0.5 * h * h, h * h / 6.0, h / 6.0);
@@ -146,28 +196,32 @@ impl<'a, M: Oscillator> Stroboscopic<'a, M> {
             let mut zs = [0.0; LANES];
             let mut vs = [0.0; LANES];
             let mut zf = [0.0; LANES];
+            let g = model.g_lanes(&z, &v);
             for l in 0..LANES {
                 lost[l] |= model.regime(z[l], v[l]) != Regime::Contact;
-                b1[l] = model.g(z[l], v[l]) - f0;
+                b1[l] = g[l] - f0;
                 zf[l] = z[l] + h * v[l];
                 zs[l] = z[l] + hh * v[l];
                 vs[l] = v[l] - hh * b1[l];
             }
+            let g = model.g_lanes(&zs, &vs);
             for l in 0..LANES {
                 lost[l] |= model.regime(zs[l], vs[l]) != Regime::Contact;
-                b2[l] = model.g(zs[l], vs[l]) - f1;
+                b2[l] = g[l] - f1;
                 zs[l] -= c3 * b1[l];
                 vs[l] = v[l] - hh * b2[l];
             }
+            let g = model.g_lanes(&zs, &vs);
             for l in 0..LANES {
                 lost[l] |= model.regime(zs[l], vs[l]) != Regime::Contact;
-                b3[l] = model.g(zs[l], vs[l]) - f1;
+                b3[l] = g[l] - f1;
                 zs[l] = zf[l] - c4 * b2[l];
                 vs[l] = v[l] - h * b3[l];
             }
+            let g = model.g_lanes(&zs, &vs);
             for l in 0..LANES {
                 lost[l] |= model.regime(zs[l], vs[l]) != Regime::Contact;
-                b4[l] = model.g(zs[l], vs[l]) - f2;
+                b4[l] = g[l] - f2;
             }
             for l in 0..LANES {
                 z[l] = zf[l] - c6 * ((b1[l] + b2[l]) + b3[l]);
@@ -209,5 +263,69 @@ impl<M: Oscillator + Sync> Stroboscopic<'_, M> {
                 }
             });
         lost
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{FullModel, ModelKind, PowerLawModel, PowerLawParams, TaylorModel};
+
+    fn params() -> PowerLawParams {
+        PowerLawParams::new(4.076, -0.2204, -0.03766, 0.04312, 1.0).expect("valid")
+    }
+
+    /// 29 states (not a multiple of `LANES`) from near rest to well past contact loss.
+    fn states() -> Vec<State> {
+        (0..29)
+            .map(|i| {
+                let t = i as f64 / 29.0;
+                State {
+                    z: -0.9 + 1.2 * t,
+                    v: -0.8 * (1.0 - t) * (7.0 * t).cos(),
+                }
+            })
+            .collect()
+    }
+
+    /// The portable and (where the CPU has it) the AVX2 build of the lane kernel give the scalar
+    /// map's bits and the same contact losses, for each model.
+    fn both_builds_give_the_scalar_bits<M: Oscillator + Sync + Clone>(m: &M) {
+        let map = Stroboscopic::new(m, 0.00703, 0.93, 128);
+        let scalar: Vec<Option<State>> = states().iter().map(|&s| map.advance(s, 20)).collect();
+        let lost = scalar.iter().filter(|s| s.is_none()).count();
+        assert!(lost > 0 && lost < scalar.len(), "{lost} lost");
+        let builds = [
+            Stroboscopic {
+                wide: false,
+                ..map.clone()
+            },
+            Stroboscopic {
+                wide: wide_lanes_available(),
+                ..map.clone()
+            },
+        ];
+        for (b, map) in builds.iter().enumerate() {
+            let mut s = states();
+            let lost = map.advance_batch(&mut s, 20);
+            for (i, (a, x)) in scalar.iter().zip(&s).enumerate() {
+                assert_eq!(a.is_none(), lost[i], "build {b}, state {i}");
+                if let Some(a) = a {
+                    assert_eq!(a.z.to_bits(), x.z.to_bits(), "build {b}, state {i}");
+                    assert_eq!(a.v.to_bits(), x.v.to_bits(), "build {b}, state {i}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_portable_and_the_wide_lane_kernels_give_the_scalar_bits() {
+        both_builds_give_the_scalar_bits(&TaylorModel::new(params()));
+        let full = params().with_zeta_suspension(1.7e-4).expect("valid");
+        both_builds_give_the_scalar_bits(&FullModel::new(full));
+        both_builds_give_the_scalar_bits(&PowerLawModel::new(ModelKind::Full, full));
+        // n = 0: the table is empty and every lane takes the one-value path
+        let n0 = PowerLawParams::new(4.076, 0.0, -0.03766, 0.04312, 1.0).expect("valid");
+        both_builds_give_the_scalar_bits(&PowerLawModel::new(ModelKind::Taylor, n0));
     }
 }
