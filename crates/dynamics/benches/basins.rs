@@ -2,6 +2,11 @@
 //! map (steps per second on one thread), and the 256 × 256 basin picture of the paper's
 //! σ = 0.4 µm, 200 km/h case (track A: α = 4.076, n = −0.2204, ζ1 = −0.03766, ζ2 = 0.04312,
 //! F_n = 1 → F = 0.00703, β_n = 1) at Ω = 0.93, on all cores.
+//!
+//! The lanes run the kernel's AVX2+FMA build where the CPU has it (the portable SSE2 build
+//! otherwise). Measured on the 2-core Xeon (AVX2, FMA, AVX-512F) with a load average of 3–6 from
+//! other work, medians of one run each: scalar 26.6 ms, lanes 7.0 ms (3.8×); scalar 26.8 ms,
+//! lanes 5.2 ms (5.2×); the portable build alone was 12.1 ms. The 256 × 256 picture: 3.7 s.
 #![allow(missing_docs)]
 
 use std::hint::black_box;
