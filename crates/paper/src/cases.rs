@@ -102,17 +102,23 @@ pub enum Track {
     A,
     /// wheelrail's pipeline.
     B,
+    /// wheelrail's pipeline at the calibrated inputs (`crates/paper/data/calibration.json`).
+    C,
 }
 
 impl Track {
-    /// Both tracks.
-    pub const ALL: [Track; 2] = [Track::A, Track::B];
+    /// Every track: the responses of Figs. 9–11 draw all three.
+    pub const ALL: [Track; 3] = [Track::A, Track::B, Track::C];
+
+    /// The paper's laws and wheelrail's pipeline at the MODEL.md inputs.
+    pub const AB: [Track; 2] = [Track::A, Track::B];
 
     /// The label used in figures and tables.
     pub fn label(self) -> &'static str {
         match self {
             Track::A => "track A: the paper's fitted laws (Tables 2-3), beta_n = 1",
             Track::B => "track B: wheelrail's pipeline",
+            Track::C => "track C: wheelrail's pipeline at the calibrated inputs",
         }
     }
 
@@ -121,6 +127,7 @@ impl Track {
         match self {
             Track::A => "track A",
             Track::B => "track B",
+            Track::C => "track C",
         }
     }
 
@@ -129,6 +136,7 @@ impl Track {
         match self {
             Track::A => "A",
             Track::B => "B",
+            Track::C => "C",
         }
     }
 }
@@ -180,6 +188,10 @@ pub struct Inputs {
     /// Track B's chains (up to the oscillator) for every case a figure draws, or why a case
     /// could not be characterised.
     pub chains: Vec<(CaseKey, Result<Chain, String>)>,
+    /// The base scenario at the committed calibration's values (track C).
+    pub calibrated: Scenario,
+    /// Track C's chains of the same cases.
+    pub calibrated_chains: Vec<(CaseKey, Result<Chain, String>)>,
 }
 
 /// The base scenario of the reproduction: MODEL.md §1 defaults, `ehl` damping, the reproduction's
@@ -283,15 +295,20 @@ impl Inputs {
                 })
             })
             .collect::<Result<_, _>>()?;
-        let chains = track_b_keys()
-            .par_iter()
-            .map(|&k| {
-                let c = problem_of(&base, k)
-                    .and_then(|p| chain(&p))
-                    .map_err(|e| e.to_string());
-                (k, c)
-            })
-            .collect();
+        let calibrated =
+            crate::calibration::calibrated_scenario(&base, &crate::calibration::committed()?);
+        let chains_of = |base: &Scenario| {
+            track_b_keys()
+                .par_iter()
+                .map(|&k| {
+                    let c = problem_of(base, k)
+                        .and_then(|p| chain(&p))
+                        .map_err(|e| e.to_string());
+                    (k, c)
+                })
+                .collect()
+        };
+        let (chains, calibrated_chains) = (chains_of(&base), chains_of(&calibrated));
         Ok(Inputs {
             settings,
             published,
@@ -299,15 +316,29 @@ impl Inputs {
             plan,
             tables,
             chains,
+            calibrated,
+            calibrated_chains,
         })
     }
 
     /// Track B's chain of a case.
     pub fn chain(&self, key: CaseKey) -> Option<&Chain> {
-        self.chains
-            .iter()
-            .find(|(k, _)| *k == key)
-            .and_then(|(_, c)| c.as_ref().ok())
+        self.chain_on(Track::B, key)
+    }
+
+    /// The chain of a case on track B or C (track A has none: it uses the published laws).
+    pub fn chain_on(&self, track: Track, key: CaseKey) -> Option<&Chain> {
+        self.chain_result(track, key).and_then(|c| c.as_ref().ok())
+    }
+
+    /// The chain of a case on track B or C, or why it failed.
+    pub fn chain_result(&self, track: Track, key: CaseKey) -> Option<&Result<Chain, String>> {
+        let chains = match track {
+            Track::A => return None,
+            Track::B => &self.chains,
+            Track::C => &self.calibrated_chains,
+        };
+        chains.iter().find(|(k, _)| *k == key).map(|(_, c)| c)
     }
 
     /// Track B's chain of water at `roughness` and `speed`.
@@ -361,8 +392,8 @@ impl Inputs {
                 };
                 Ok(Some((self.published_oscillator(c, f_n)?, None)))
             }
-            Track::B => {
-                let Some(chain) = self.chain(key) else {
+            Track::B | Track::C => {
+                let Some(chain) = self.chain_on(track, key) else {
                     return Ok(None);
                 };
                 let Some(mut osc) = chain.oscillator else {

@@ -55,12 +55,12 @@ pub fn compute(inputs: &Inputs) -> Result<Box<dyn Item>, PaperError> {
             speed: Speed::U200,
             medium: MediumPreset::Water,
         };
-        for track in Track::ALL {
+        for track in Track::AB {
             if let Some((osc, _)) = inputs.oscillator(track, key, 1.0)? {
                 let per = osc.force;
                 let source = match track {
                     Track::A => "dimensionless",
-                    Track::B => "chain",
+                    Track::B | Track::C => "chain",
                 };
                 let c =
                     cusp(&osc, &inputs.plan, Some(per), source).map_err(|e| cusp_error(&e, per));

@@ -63,7 +63,7 @@ pub fn compute(inputs: &Inputs) -> Result<Box<dyn Item>, PaperError> {
             speed,
             medium: wheelrail_lubrication::MediumPreset::Water,
         };
-        for track in Track::ALL {
+        for track in Track::AB {
             if let Some((osc, _)) = inputs.oscillator(track, key, 1.0)? {
                 let (frequency, amplitude) = spectrum(&osc, &inputs.plan, omega)?;
                 spectra.push(Spectrum {

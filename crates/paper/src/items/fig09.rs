@@ -1,10 +1,10 @@
-//! Fig. 9: frequency response at four running speeds, water, F_n = 1, both tracks.
+//! Fig. 9: frequency response at four running speeds, water, F_n = 1, every track.
 
 use wheelrail_lubrication::MediumPreset;
 use wheelrail_plot::Figure;
 
 use super::response::{
-    FrcCase, JUMP_HEADER, Job, at, damping_note, figure, jump_csv, jump_rows, method_text, peak_s1,
+    FrcCase, JUMP_HEADER, Job, at, damping_notes, figure, jump_csv, jump_rows, method_text, notes_at, peak_s1,
 };
 use super::{CsvFile, Item, ItemId, TableContext};
 use crate::cases::{CaseKey, Inputs, Roughness, Speed, Track};
@@ -16,10 +16,10 @@ pub struct Fig09 {
     cases: Vec<FrcCase>,
     method: String,
     radius_m: f64,
-    notes: Vec<(Roughness, String)>,
+    notes: Vec<(Track, Roughness, String)>,
 }
 
-/// Fig. 9: every roughness × speed, both tracks.
+/// Fig. 9: every roughness × speed, every track.
 ///
 /// # Errors
 /// The first failing response.
@@ -42,10 +42,7 @@ pub fn compute(inputs: &Inputs) -> Result<Box<dyn Item>, PaperError> {
         }
     }
     let cases = super::response::compute(inputs, &jobs)?;
-    let notes = Roughness::ALL
-        .iter()
-        .filter_map(|&r| damping_note(inputs, &at(&cases, Track::B, r)).map(|n| (r, n)))
-        .collect();
+    let notes = damping_notes(inputs, &cases);
     Ok(Box::new(Fig09 {
         cases,
         method: method_text(&inputs.plan),
@@ -77,14 +74,7 @@ impl Item for Fig09 {
                                     .to_owned(),
                             );
                         }
-                        if t == Track::B {
-                            n.extend(
-                                self.notes
-                                    .iter()
-                                    .filter(|(k, _)| *k == r)
-                                    .map(|(_, s)| s.clone()),
-                            );
-                        }
+                        n.extend(notes_at(&self.notes, t, r));
                         n
                     },
                 );
@@ -183,7 +173,7 @@ impl Item for Fig09 {
 
     fn section(&self) -> String {
         format!(
-            "## Fig. 9 — frequency response by speed (`fig09_frc_speed_track_a.svg`, `_track_b`; `fig09_jumps.csv`)\n\n{}\n\n{JUMP_HEADER}{}",
+            "## Fig. 9 — frequency response by speed (`fig09_frc_speed_track_a.svg`, `_track_b`, `_track_c`; `fig09_jumps.csv`)\n\n{}\n\n{JUMP_HEADER}{}",
             self.method,
             jump_rows(&self.cases)
         )

@@ -1,10 +1,10 @@
-//! Fig. 10: frequency response at four excitation ratios, 200 km/h, water, both tracks.
+//! Fig. 10: frequency response at four excitation ratios, 200 km/h, water, every track.
 
 use wheelrail_lubrication::MediumPreset;
 use wheelrail_plot::Figure;
 
 use super::response::{
-    FrcCase, JUMP_HEADER, Job, at, damping_note, figure, jump_csv, jump_rows, method_text, peak_s1,
+    FrcCase, JUMP_HEADER, Job, at, damping_notes, figure, jump_csv, jump_rows, method_text, notes_at, peak_s1,
 };
 use super::{CsvFile, Item, ItemId, TableContext};
 use crate::cases::{CaseKey, Inputs, Roughness, Speed, Track};
@@ -23,7 +23,7 @@ pub struct Fig10 {
     cases: Vec<FrcCase>,
     method: String,
     radius_m: f64,
-    notes: Vec<(Roughness, String)>,
+    notes: Vec<(Track, Roughness, String)>,
 }
 
 /// Fig. 10: every roughness × excitation ratio, both tracks (two ratios in the quick run).
@@ -54,10 +54,7 @@ pub fn compute(inputs: &Inputs) -> Result<Box<dyn Item>, PaperError> {
         }
     }
     let cases = super::response::compute(inputs, &jobs)?;
-    let notes = Roughness::ALL
-        .iter()
-        .filter_map(|&r| damping_note(inputs, &at(&cases, Track::B, r)).map(|n| (r, n)))
-        .collect();
+    let notes = damping_notes(inputs, &cases);
     Ok(Box::new(Fig10 {
         cases,
         method: method_text(&inputs.plan),
@@ -81,17 +78,7 @@ impl Item for Fig10 {
                     track,
                     &self.cases,
                     self.radius_m,
-                    |t, r, _| {
-                        if t == Track::B {
-                            self.notes
-                                .iter()
-                                .filter(|(k, _)| *k == r)
-                                .map(|(_, s)| s.clone())
-                                .collect()
-                        } else {
-                            Vec::new()
-                        }
-                    },
+                    |t, r, _| notes_at(&self.notes, t, r),
                 );
                 (
                     format!(
@@ -148,7 +135,7 @@ impl Item for Fig10 {
 
     fn section(&self) -> String {
         format!(
-            "## Fig. 10 — frequency response by excitation (`fig10_frc_excitation_track_a.svg`, `_track_b`; `fig10_jumps.csv`)\n\n{} The excitation ratios are ours: the paper's are not legible, and its threshold F_n = {PAPER_BISTABLE_FN} is one of them.\n\n{JUMP_HEADER}{}",
+            "## Fig. 10 — frequency response by excitation (`fig10_frc_excitation_track_a.svg`, `_track_b`, `_track_c`; `fig10_jumps.csv`)\n\n{} The excitation ratios are ours: the paper's are not legible, and its threshold F_n = {PAPER_BISTABLE_FN} is one of them.\n\n{JUMP_HEADER}{}",
             self.method,
             jump_rows(&self.cases)
         )

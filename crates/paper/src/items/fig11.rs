@@ -1,10 +1,10 @@
-//! Fig. 11: frequency response of the liquid media at 200 km/h, F_n = 1, both tracks.
+//! Fig. 11: frequency response of the liquid media at 200 km/h, F_n = 1, every track.
 
 use wheelrail_lubrication::MediumPreset;
 use wheelrail_plot::Figure;
 
 use super::response::{
-    FrcCase, JUMP_HEADER, Job, at, damping_note, figure, jump_csv, jump_rows, method_text, peak_s1,
+    FrcCase, JUMP_HEADER, Job, at, damping_notes, figure, jump_csv, jump_rows, method_text, notes_at, peak_s1,
 };
 use super::{CsvFile, Item, ItemId, TableContext};
 use crate::cases::{CaseKey, Inputs, Roughness, Speed, Track};
@@ -16,12 +16,12 @@ pub struct Fig11 {
     cases: Vec<FrcCase>,
     method: String,
     radius_m: f64,
-    notes: Vec<(Roughness, String)>,
-    /// Track B media without dynamics, with the chain's reason.
-    without_dynamics: Vec<(Roughness, MediumPreset, String)>,
+    notes: Vec<(Track, Roughness, String)>,
+    /// Track B and C media without dynamics, with the chain's reason.
+    without_dynamics: Vec<(Track, Roughness, MediumPreset, String)>,
 }
 
-/// Fig. 11: every roughness × medium of the lubrication crate's list, both tracks.
+/// Fig. 11: every roughness × medium of the lubrication crate's list, every track.
 ///
 /// # Errors
 /// The first failing response.
@@ -36,15 +36,19 @@ pub fn compute(inputs: &Inputs) -> Result<Box<dyn Item>, PaperError> {
                     speed: Speed::U200,
                     medium,
                 };
-                if track == Track::B
-                    && let Some(ch) = inputs.chain(key).filter(|c| c.oscillator.is_none())
-                {
-                    let why = ch
-                        .notes
-                        .iter()
-                        .find(|n| n.starts_with("no dynamics"))
-                        .cloned();
-                    without_dynamics.push((roughness, medium, why.unwrap_or_default()));
+                let why = match inputs.chain_result(track, key) {
+                    Some(Ok(ch)) if ch.oscillator.is_none() => Some(
+                        ch.notes
+                            .iter()
+                            .find(|n| n.starts_with("no dynamics"))
+                            .cloned()
+                            .unwrap_or_default(),
+                    ),
+                    Some(Err(e)) => Some(format!("no characteristic: {e}")),
+                    _ => None,
+                };
+                if let Some(why) = why {
+                    without_dynamics.push((track, roughness, medium, why));
                 }
                 jobs.push(Job {
                     track,
@@ -56,10 +60,7 @@ pub fn compute(inputs: &Inputs) -> Result<Box<dyn Item>, PaperError> {
         }
     }
     let cases = super::response::compute(inputs, &jobs)?;
-    let notes = Roughness::ALL
-        .iter()
-        .filter_map(|&r| damping_note(inputs, &at(&cases, Track::B, r)).map(|n| (r, n)))
-        .collect();
+    let notes = damping_notes(inputs, &cases);
     Ok(Box::new(Fig11 {
         cases,
         method: method_text(&inputs.plan),
@@ -90,22 +91,17 @@ impl Item for Fig11 {
                             Track::A => {
                                 n.push("the paper publishes damping laws for water only".to_owned())
                             }
-                            Track::B => {
-                                n.extend(
-                                    self.notes
-                                        .iter()
-                                        .filter(|(k, _)| *k == r)
-                                        .map(|(_, s)| s.clone()),
-                                );
+                            Track::B | Track::C => {
+                                n.extend(notes_at(&self.notes, t, r));
                                 let missing: Vec<&str> = self
                                     .without_dynamics
                                     .iter()
-                                    .filter(|(k, _, _)| *k == r)
-                                    .map(|(_, m, _)| m.name())
+                                    .filter(|(tt, k, _, _)| *tt == t && *k == r)
+                                    .map(|(_, _, m, _)| m.name())
                                     .collect();
                                 if !missing.is_empty() {
                                     n.push(format!(
-                                        "no damping law, so no dynamics: {}",
+                                        "no dynamics (the report says why): {}",
                                         missing.join(", ")
                                     ));
                                 }
@@ -154,11 +150,11 @@ impl Item for Fig11 {
                     Verdict::NotComparable,
                     match track {
                         Track::A => "the paper publishes damping laws for water only".to_owned(),
-                        Track::B => self
+                        Track::B | Track::C => self
                             .without_dynamics
                             .iter()
-                            .filter(|(r, _, _)| *r == Roughness::S04)
-                            .map(|(_, m, why)| format!("{}: {why}", m.name()))
+                            .filter(|(t, r, _, _)| *t == track && *r == Roughness::S04)
+                            .map(|(_, _, m, why)| format!("{}: {why}", m.name()))
                             .collect::<Vec<_>>()
                             .join("; "),
                     },
@@ -175,14 +171,19 @@ impl Item for Fig11 {
 
     fn section(&self) -> String {
         let mut m = format!(
-            "## Fig. 11 — frequency response by medium (`fig11_frc_medium_track_a.svg`, `_track_b`; `fig11_jumps.csv`)\n\n{}\n\n{JUMP_HEADER}{}",
+            "## Fig. 11 — frequency response by medium (`fig11_frc_medium_track_a.svg`, `_track_b`, `_track_c`; `fig11_jumps.csv`)\n\n{}\n\n{JUMP_HEADER}{}",
             self.method,
             jump_rows(&self.cases)
         );
         if !self.without_dynamics.is_empty() {
-            m.push_str("\nTrack B cases without dynamics (no row above):\n\n");
-            for (r, medium, why) in &self.without_dynamics {
-                m.push_str(&format!("- {}, {}: {why}\n", r.label(), medium.name()));
+            m.push_str("\nCases without dynamics (no row above):\n\n");
+            for (t, r, medium, why) in &self.without_dynamics {
+                m.push_str(&format!(
+                    "- {}, {}, {}: {why}\n",
+                    t.short(),
+                    r.label(),
+                    medium.name()
+                ));
             }
         }
         m

@@ -58,7 +58,7 @@ pub fn compute(inputs: &Inputs, jobs: &[Job]) -> Result<Vec<FrcCase>, PaperError
             };
             let source = match j.track {
                 Track::A => "dimensionless",
-                Track::B => "chain",
+                Track::B | Track::C => "chain",
             };
             let frc = frequency_response(&osc, &inputs.plan, source)?;
             let hb = harmonic_balance(&osc, &inputs.plan, source).map_err(|e| e.to_string());
@@ -128,7 +128,7 @@ pub fn figure(
     f
 }
 
-/// The panel note of a track-B panel: the damping model behind each of its cases (the legend
+/// The panel note of a track-B or track-C panel: the damping model behind each of its cases (the legend
 /// names the case), and, where the printed model was replaced, its damping ratio there.
 pub fn damping_note(inputs: &Inputs, cases: &[&FrcCase]) -> Option<String> {
     let mut by_model: Vec<(&str, Vec<&str>)> = Vec::new();
@@ -156,7 +156,7 @@ pub fn damping_note(inputs: &Inputs, cases: &[&FrcCase]) -> Option<String> {
     };
     let replaced = cases.iter().find_map(|c| {
         inputs
-            .chain(c.key)
+            .chain_on(c.track, c.key)
             .and_then(|ch| ch.scenario_damping.as_ref())
             .map(|d| d.damping_ratio_at_static_deflection)
     });
@@ -166,6 +166,28 @@ pub fn damping_note(inputs: &Inputs, cases: &[&FrcCase]) -> Option<String> {
         ));
     }
     Some(note)
+}
+
+/// The damping notes of every track-B and track-C panel of `cases`.
+pub fn damping_notes(inputs: &Inputs, cases: &[FrcCase]) -> Vec<(Track, Roughness, String)> {
+    let mut out = Vec::new();
+    for track in [Track::B, Track::C] {
+        for r in Roughness::ALL {
+            if let Some(n) = damping_note(inputs, &at(cases, track, r)) {
+                out.push((track, r, n));
+            }
+        }
+    }
+    out
+}
+
+/// The notes of `notes` for the panel of `track` at `roughness`.
+pub fn notes_at(notes: &[(Track, Roughness, String)], track: Track, r: Roughness) -> Vec<String> {
+    notes
+        .iter()
+        .filter(|(t, k, _)| *t == track && *k == r)
+        .map(|(_, _, s)| s.clone())
+        .collect()
 }
 
 /// The method sentence of a response section.
