@@ -220,6 +220,45 @@ fn malformed_files_give_one_clear_line_each() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Runs `scenario` (whose `[surface] profile` is `file`) and checks that its results record the
+/// profile `analysed` (`wheelrail surface FILE --json`): the checksum, the path as written, and
+/// σ, η and β, which the whole chain then used. Returns the run's entry.
+fn run_records_profile(
+    scenario: &Path,
+    out: &Path,
+    file: &str,
+    analysed: &serde_json::Value,
+) -> serde_json::Value {
+    let o = wheelrail(&[
+        "run",
+        &scenario.display().to_string(),
+        "--out",
+        &out.display().to_string(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let results: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let run = results["runs"][0].clone();
+    let surface = &run["scenario"]["surface"];
+    let measured = &surface["measured"];
+    assert_eq!(measured["sha256"], analysed["sha256"]);
+    assert_eq!(measured["path"], file);
+    let same = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-12;
+    for s in [surface, measured] {
+        assert!(same(f(s, "sigma_um") * 1e-6, f(analysed, "sigma_m")));
+        assert!(same(
+            f(s, "asperity_density_per_m2"),
+            f(analysed, "asperity_density_per_m2")
+        ));
+        assert!(same(
+            f(s, "asperity_radius_um") * 1e-6,
+            f(analysed, "asperity_radius_m")
+        ));
+    }
+    run
+}
+
 #[test]
 fn a_scenario_with_a_profile_runs_the_whole_chain_and_records_it() {
     let dir = scratch("scenario");
@@ -236,30 +275,7 @@ fn a_scenario_with_a_profile_runs_the_whole_chain_and_records_it() {
         "--json",
     ]);
     let out = dir.join("out");
-    let o = wheelrail(&[
-        "run",
-        &scenario.display().to_string(),
-        "--out",
-        &out.display().to_string(),
-        "--quiet",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let results: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    let surface = &results["runs"][0]["scenario"]["surface"];
-    let measured = &surface["measured"];
-    assert_eq!(measured["sha256"], analysed["sha256"]);
-    assert_eq!(measured["path"], "synthetic.csv");
-    let same = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-12;
-    assert!(same(f(surface, "sigma_um") * 1e-6, f(&analysed, "sigma_m")));
-    assert!(same(
-        f(surface, "asperity_density_per_m2"),
-        f(&analysed, "asperity_density_per_m2")
-    ));
-    assert!(same(
-        f(surface, "asperity_radius_um") * 1e-6,
-        f(&analysed, "asperity_radius_m")
-    ));
+    run_records_profile(&scenario, &out, "synthetic.csv", &analysed);
     // a grid over σ contradicts a measured σ
     std::fs::write(
         &scenario,
@@ -322,31 +338,7 @@ fn an_x3p_scan_gives_the_areal_statistics() {
         "[surface]\nprofile = \"scan.x3p\"\n\n[dynamics]\npoints = 5\nbackbone_points = 3\n",
     )
     .unwrap();
-    let out = dir.join("out");
-    let o = wheelrail(&[
-        "run",
-        &scenario.display().to_string(),
-        "--out",
-        &out.display().to_string(),
-        "--quiet",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let results: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    let run = &results["runs"][0];
-    let measured = &run["scenario"]["surface"]["measured"];
-    assert_eq!(measured["sha256"], r["sha256"]);
-    assert_eq!(measured["path"], "scan.x3p");
-    let same = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-12;
-    assert!(same(f(measured, "sigma_um") * 1e-6, f(&r, "sigma_m")));
-    assert!(same(
-        f(measured, "asperity_density_per_m2"),
-        f(&r, "asperity_density_per_m2")
-    ));
-    assert!(same(
-        f(measured, "asperity_radius_um") * 1e-6,
-        f(&r, "asperity_radius_m")
-    ));
+    let run = run_records_profile(&scenario, &dir.join("out"), "scan.x3p", &r);
     assert!(run["characteristic"].is_object(), "{run}");
     let _ = std::fs::remove_dir_all(&dir);
 }

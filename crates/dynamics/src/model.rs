@@ -299,10 +299,7 @@ impl Oscillator for TaylorModel {
         Self: Sized,
     {
         // `g`'s operations, stage by stage over the lanes, with the lane form of the table.
-        let mut s = [0.0; L];
-        for l in 0..L {
-            s[l] = 1.0 + z[l];
-        }
+        let s = z.map(|z| 1.0 + z);
         let p = self.damping_pow.pow_lanes(&s);
         let mut g = [0.0; L];
         for l in 0..L {
@@ -419,10 +416,7 @@ impl Oscillator for FullModel {
     {
         // Both branches of `g` for every lane, then the one the lane's regime takes (the
         // contact branch's table values of a separated lane are computed and discarded).
-        let mut s = [0.0; L];
-        for l in 0..L {
-            s[l] = 1.0 + z[l];
-        }
+        let s = z.map(|z| 1.0 + z);
         let p = self.damping_pow.pow_lanes(&s);
         let q = self.stiffness_pow.pow_m1_lanes(&s);
         let mut g = [0.0; L];
