@@ -49,12 +49,17 @@
 //!   it, `grid`), trapezoidal load. The domain scales with the estimated film
 //!   ([`Domain::FilmScaled`]): a short inlet for thin films (more nodes where the film forms),
 //!   a long one for thick films, whose pressure tail decays only like |X|⁻³.
-//! * **Steady** ([`solve_steady`]): semi-smooth Newton on (P_i, H00) with the dense Jacobian
-//!   (elastic coupling) factored by faer's partial-pivoting LU, the complementarity
+//! * **Steady** ([`solve_steady`]): semi-smooth Newton on (P_i, H00), the complementarity
 //!   min(cP_i, −r_i) with a projected backtracking line search; nested grids (coarsest first,
 //!   interpolated upwards); where Newton fails from the Hertz pressure, continuation from
-//!   (min(M, 5), L = 0) along log M and L. Iterations and residuals are reported; failure is a
-//!   typed [`EhlError`].
+//!   (min(M, 5), L = 0) along log M and L. The coarse levels factor the dense Jacobian (elastic
+//!   coupling) by faer's partial-pivoting LU; the finer ones ([`LinearSolver::TwoGrid`], the
+//!   default) solve each Newton step inexactly by GMRES on the Jacobian applied matrix-free
+//!   (elastic sums by FFT), preconditioned by an exact solve of its diagonal blocks and a
+//!   coarse-grid correction with the factorised Jacobian of the next coarser level, falling
+//!   back to the dense LU if that fails ([`LinearSolver::Dense`] keeps it throughout).
+//!   Iterations (Newton, chord and GMRES) and residuals are reported; failure is a typed
+//!   [`EhlError`].
 //! * **Transient** ([`Transient`]): BDF2 in T (BDF1 first step), Newton each step, with an
 //!   imposed approach or an imposed load.
 //! * **Frequency domain** ([`Linearisation`]): (J + iΩB)[ΔP; ΔH00] = −e with J the steady
@@ -176,7 +181,9 @@ pub mod physical;
 pub mod steady;
 mod system;
 pub mod table;
+mod toeplitz;
 pub mod transient;
+pub mod twogrid;
 
 pub use error::EhlError;
 pub use frequency::{
@@ -196,3 +203,4 @@ pub use table::{
 pub use transient::{
     Transient, TransientSample, TransientSettings, run_with_approach, run_with_load,
 };
+pub use twogrid::{LinearSolver, TwoGridSettings};

@@ -22,8 +22,9 @@ pub(crate) struct Singular {
 macro_rules! dense_lu {
     ($name:ident, $t:ty, $abs:expr, $finite:expr) => {
         /// A square system of size up to `capacity`, factored in place by faer's
-        /// partial-pivoting LU; every buffer is allocated once in `new`.
+        /// partial-pivoting LU; the buffers are allocated once, at the first `matrix`.
         pub(crate) struct $name {
+            capacity: usize,
             a: Mat<$t>,
             n: usize,
             /// 1/max_j |a_ij| of each row of the last factorisation.
@@ -35,27 +36,36 @@ macro_rules! dense_lu {
 
         impl $name {
             pub(crate) fn new(capacity: usize) -> Self {
-                let req = StackReq::or(
-                    factor::lu_in_place_scratch::<usize, $t>(
-                        capacity,
-                        capacity,
-                        Par::Seq,
-                        Default::default(),
-                    ),
-                    solve::solve_in_place_scratch::<usize, $t>(capacity, 1, Par::Seq),
-                );
                 Self {
-                    a: Mat::zeros(capacity, capacity),
+                    capacity,
+                    a: Mat::new(),
                     n: 0,
-                    row_scale: vec![1.0; capacity],
-                    perm: vec![0; capacity],
-                    perm_inv: vec![0; capacity],
-                    stack: MemBuffer::new(req),
+                    row_scale: Vec::new(),
+                    perm: Vec::new(),
+                    perm_inv: Vec::new(),
+                    stack: MemBuffer::new(StackReq::EMPTY),
                 }
             }
 
             /// The leading `n × n` block, to be filled before `factor`.
             pub(crate) fn matrix(&mut self, n: usize) -> MatMut<'_, $t> {
+                let capacity = self.capacity;
+                if self.a.nrows() < capacity {
+                    let req = StackReq::or(
+                        factor::lu_in_place_scratch::<usize, $t>(
+                            capacity,
+                            capacity,
+                            Par::Seq,
+                            Default::default(),
+                        ),
+                        solve::solve_in_place_scratch::<usize, $t>(capacity, 1, Par::Seq),
+                    );
+                    self.a = Mat::zeros(capacity, capacity);
+                    self.row_scale = vec![1.0; capacity];
+                    self.perm = vec![0; capacity];
+                    self.perm_inv = vec![0; capacity];
+                    self.stack = MemBuffer::new(req);
+                }
                 self.n = n;
                 self.a.as_mut().submatrix_mut(0, 0, n, n)
             }

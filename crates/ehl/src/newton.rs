@@ -4,12 +4,15 @@
 //! φ_i = min(c P_i, −r_i/σ) = 0 with σ the flux scale of the problem and c large; each iteration uses the
 //! generalised Jacobian of φ (row P_i = 0 where c P_i < −r_i/σ, the Reynolds row elsewhere), a
 //! backtracking line search on |φ|² and a projection onto P ≥ 0. After each factorisation, chord
-//! steps reuse it for as long as every full step halves max |φ|.
+//! steps reuse it for as long as every full step halves max |φ|. With a two-grid solver
+//! ([`crate::twogrid`]) each iteration instead solves for its direction by preconditioned GMRES
+//! to a relative tolerance (an inexact Newton step), with the same line search and test.
 
 use serde::{Deserialize, Serialize};
 
 use crate::linalg::DenseLu;
 use crate::system::{Fields, Squeeze, System};
+use crate::twogrid::TwoGrid;
 
 /// Settings of one Newton solve.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -54,7 +57,8 @@ pub(crate) struct State {
 /// Iterations and residuals of a Newton solve.
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, serde::Deserialize)]
 pub struct NewtonReport {
-    /// Jacobian factorisations (each followed by a damped Newton step).
+    /// Damped Newton steps from a fresh linearisation: each a Jacobian factorisation, or a
+    /// GMRES solve on the two-grid path.
     pub iterations: u32,
     /// Chord steps: full steps that reused the last factorisation.
     pub chord_steps: u32,
@@ -64,11 +68,20 @@ pub struct NewtonReport {
     pub load_residual: f64,
     /// max |ΔP_i| of the last step.
     pub step: f64,
+    /// GMRES iterations over all steps (0 on the dense path).
+    #[serde(default)]
+    pub krylov_iterations: u32,
+    /// The largest final GMRES residual of a step relative to its right-hand side (0 on the
+    /// dense path).
+    #[serde(default)]
+    pub krylov_residual: f64,
 }
 
 /// Buffers of the Newton solver for one grid.
 pub(crate) struct Workspace {
     pub(crate) lu: DenseLu,
+    /// Whether `lu` holds a successful factorisation (of the last full Newton step).
+    pub(crate) factored: bool,
     pub(crate) fields: Fields,
     trial: Fields,
     trial_p: Vec<f64>,
@@ -79,6 +92,7 @@ impl Workspace {
     pub(crate) fn new(nodes: usize) -> Self {
         Self {
             lu: DenseLu::new(nodes - 1),
+            factored: false,
             fields: Fields::new(nodes),
             trial: Fields::new(nodes),
             trial_p: vec![0.0; nodes],
@@ -166,6 +180,7 @@ pub(crate) fn solve(
     squeeze: Option<Squeeze<'_>>,
     settings: &NewtonSettings,
     ws: &mut Workspace,
+    mut krylov: Option<&mut TwoGrid<'_>>,
 ) -> Result<NewtonReport, NewtonReport> {
     let n = sys.nodes();
     let m = n - 2;
@@ -197,18 +212,48 @@ pub(crate) fn solve(
             Closure::Load { target } => Some(sys.grid.dx / target),
             Closure::FixedH00 => None,
         };
-        sys.jacobian(
-            &state.p,
-            &ws.fields,
-            sq_coef,
-            &state.cav,
-            load_w,
-            ws.lu.matrix(dim),
-        );
-        if ws.lu.factor().is_err() {
-            return Err(report);
+        if let Some(tg) = krylov.as_deref_mut() {
+            let Some(w) = load_w else {
+                return Err(report);
+            };
+            newton_rhs(sys, state, closure, ws);
+            let sigma = flux_scale(sys, &ws.fields, squeeze);
+            let fields = &ws.fields;
+            let solved = tg.direction(
+                sys,
+                &state.p,
+                fields,
+                &state.cav,
+                sigma,
+                w,
+                &mut ws.delta[..dim],
+            );
+            match solved {
+                Ok((its, rel)) => {
+                    report.krylov_iterations += its;
+                    report.krylov_residual = report.krylov_residual.max(rel);
+                }
+                Err(e) => {
+                    report.krylov_iterations += e.iterations;
+                    report.krylov_residual = f64::INFINITY;
+                    return Err(report);
+                }
+            }
+        } else {
+            sys.jacobian(
+                &state.p,
+                &ws.fields,
+                sq_coef,
+                &state.cav,
+                load_w,
+                ws.lu.matrix(dim),
+            );
+            ws.factored = ws.lu.factor().is_ok();
+            if !ws.factored {
+                return Err(report);
+            }
+            newton_direction(sys, state, closure, ws, dim);
         }
-        newton_direction(sys, state, closure, ws, dim);
         if ws.delta[..dim].iter().any(|d| !d.is_finite()) {
             return Err(report);
         }
@@ -235,7 +280,10 @@ pub(crate) fn solve(
         // of the cavitated set makes the reused rows inexact, which the contraction test
         // catches); otherwise factor afresh
         let mut chords = 0;
-        while chords < MAX_CHORD_STEPS && !converged(worst, load_res, report.step, floor) {
+        while krylov.is_none()
+            && chords < MAX_CHORD_STEPS
+            && !converged(worst, load_res, report.step, floor)
+        {
             newton_direction(sys, state, closure, ws, dim);
             if ws.delta[..dim].iter().any(|d| !d.is_finite()) {
                 break;
@@ -257,6 +305,25 @@ pub(crate) fn solve(
         return Ok(report);
     }
     Err(report)
+}
+
+/// Factors the Jacobian at `state` (whose fields `ws.fields` holds) into `ws.lu`, for use as
+/// the coarse grid of the next finer level; records the outcome in `ws.factored`.
+pub(crate) fn factor_at(sys: &System, state: &State, closure: Closure, ws: &mut Workspace) {
+    let m = sys.nodes() - 2;
+    let (load_w, dim) = match closure {
+        Closure::Load { target } => (Some(sys.grid.dx / target), m + 1),
+        Closure::FixedH00 => (None, m),
+    };
+    sys.jacobian(
+        &state.p,
+        &ws.fields,
+        0.0,
+        &state.cav,
+        load_w,
+        ws.lu.matrix(dim),
+    );
+    ws.factored = ws.lu.factor().is_ok();
 }
 
 /// Evaluates the trial state P + θΔ (projected onto P ≥ 0) and H00 + θΔ_H into `ws.trial`:
@@ -336,9 +403,15 @@ fn remeasure(
     (worst, load, merit, roundoff_floor(&ws.fields, sigma))
 }
 
-/// The Newton direction at `state` with the current factorisation, into `ws.delta[..dim]`:
-/// −φ on the Reynolds rows (−P on the cavitated ones) and the load row.
+/// The Newton direction at `state` with the current factorisation, into `ws.delta[..dim]`.
 fn newton_direction(sys: &System, state: &State, closure: Closure, ws: &mut Workspace, dim: usize) {
+    newton_rhs(sys, state, closure, ws);
+    ws.lu.solve(&mut ws.delta[..dim]);
+}
+
+/// The right-hand side of the Newton step into `ws.delta`: −φ on the Reynolds rows (−P on the
+/// cavitated ones) and the load row.
+fn newton_rhs(sys: &System, state: &State, closure: Closure, ws: &mut Workspace) {
     let n = sys.nodes();
     for i in 1..n - 1 {
         ws.delta[i - 1] = if state.cav[i] {
@@ -350,5 +423,4 @@ fn newton_direction(sys: &System, state: &State, closure: Closure, ws: &mut Work
     if let Closure::Load { target } = closure {
         ws.delta[n - 2] = -(sys.load_integral(&state.p) - target) / target;
     }
-    ws.lu.solve(&mut ws.delta[..dim]);
 }

@@ -8,6 +8,7 @@ use crate::grid::{Grid, GridSettings};
 use crate::model::Problem;
 use crate::newton::{self, Closure, NewtonReport, NewtonSettings, State, Workspace};
 use crate::system::{Fields, System};
+use crate::twogrid::{LinearSolver, TwoGrid};
 
 /// The continuation path used where Newton fails directly: from the easy problem
 /// (min(M, `start_m`), L = 0) to the target along log M and L linearly in a path parameter
@@ -47,6 +48,9 @@ pub struct SteadySettings {
     /// Coarser levels halve the interval count while they keep at least this many nodes (and
     /// the count stays whole); the coarsest is solved first and interpolated upwards.
     pub coarsest_nodes: usize,
+    /// How the Newton steps solve for their directions.
+    #[serde(default)]
+    pub linear: LinearSolver,
 }
 
 impl Default for SteadySettings {
@@ -56,6 +60,7 @@ impl Default for SteadySettings {
             newton: NewtonSettings::default(),
             continuation: ContinuationSettings::default(),
             coarsest_nodes: 121,
+            linear: LinearSolver::default(),
         }
     }
 }
@@ -83,6 +88,9 @@ pub struct LevelReport {
     pub continuation_steps: u32,
     /// Newton iterations including those of the continuation.
     pub iterations: u32,
+    /// Whether the two-grid Newton–Krylov solve failed and the level was solved densely.
+    #[serde(default)]
+    pub krylov_fallback: bool,
 }
 
 /// Diagnostics of a steady solve.
@@ -234,7 +242,7 @@ fn solve_levels(
     let mut levels: Vec<LevelReport> = Vec::with_capacity(sizes.len());
     let mut total = 0;
     let mut state: Option<State> = None;
-    let mut last = None;
+    let mut last: Option<(System, Workspace)> = None;
     let mut coarse = None;
     for (index, &nodes) in sizes.iter().enumerate() {
         let grid = Grid::new(nodes, inlet, outlet);
@@ -244,7 +252,24 @@ fn solve_levels(
             Some(coarse) => prolong(coarse, nodes),
         };
         let mut ws = Workspace::new(nodes);
-        match solve_level(&sys, problem, start, load_ratio, settings, &mut ws) {
+        // the previous level's factorisation is the coarse grid of this one
+        let coarse_lu = match (&state, &mut last) {
+            (Some(_), Some((prev, prev_ws))) if prev_ws.factored => {
+                Some((&mut prev_ws.lu, prev.nodes()))
+            }
+            _ => None,
+        };
+        let finer_follows = index + 1 < sizes.len();
+        match solve_level(
+            &sys,
+            problem,
+            start,
+            load_ratio,
+            settings,
+            &mut ws,
+            coarse_lu,
+            finer_follows,
+        ) {
             Ok((st, level)) => {
                 total += level.iterations;
                 levels.push(level);
@@ -354,8 +379,11 @@ fn prolong(coarse: &State, nodes: usize) -> State {
     }
 }
 
-/// Newton on the target; if it fails, continuation from the easy problem (see
-/// [`ContinuationSettings`]), restarted from the Hertz pressure.
+/// Newton on the target (two-grid Newton–Krylov where the settings and a factorised coarse
+/// level allow, the dense Newton if that fails); if it fails, continuation from the easy
+/// problem (see [`ContinuationSettings`]), restarted from the Hertz pressure. With
+/// `finer_follows`, the level ends with a factorisation at its solution (`ws.factored`).
+#[allow(clippy::too_many_arguments)]
 fn solve_level(
     sys: &System,
     problem: &Problem,
@@ -363,14 +391,53 @@ fn solve_level(
     load_ratio: f64,
     settings: &SteadySettings,
     ws: &mut Workspace,
+    coarse: Option<(&mut crate::linalg::DenseLu, usize)>,
+    finer_follows: bool,
 ) -> Result<(State, LevelReport), EhlError> {
     let closure = Closure::Load {
         target: 0.5 * std::f64::consts::PI * load_ratio,
     };
     let nodes = sys.nodes();
-    let mut st = start;
     let mut iterations = 0;
-    match newton::solve(sys, &mut st, closure, None, &settings.newton, ws) {
+    let mut krylov_fallback = false;
+    if let (LinearSolver::TwoGrid(tg), Some((lu, coarse_nodes))) = (settings.linear, coarse)
+        && nodes > tg.dense_nodes
+    {
+        let mut st = start.clone();
+        let mut krylov = TwoGrid::new(sys, lu, coarse_nodes, tg);
+        let r = newton::solve(
+            sys,
+            &mut st,
+            closure,
+            None,
+            &settings.newton,
+            ws,
+            Some(&mut krylov),
+        );
+        match r {
+            Ok(r) => {
+                if finer_follows {
+                    newton::factor_at(sys, &st, closure, ws);
+                }
+                return Ok((
+                    st,
+                    LevelReport {
+                        nodes,
+                        newton: r,
+                        continuation_steps: 0,
+                        iterations: r.iterations,
+                        krylov_fallback,
+                    },
+                ));
+            }
+            Err(r) => {
+                iterations += r.iterations;
+                krylov_fallback = true;
+            }
+        }
+    }
+    let mut st = start;
+    match newton::solve(sys, &mut st, closure, None, &settings.newton, ws, None) {
         Ok(r) => {
             return Ok((
                 st,
@@ -378,7 +445,8 @@ fn solve_level(
                     nodes,
                     newton: r,
                     continuation_steps: 0,
-                    iterations: r.iterations,
+                    iterations: iterations + r.iterations,
+                    krylov_fallback,
                 },
             ));
         }
@@ -404,7 +472,7 @@ fn solve_level(
     let sys0 = sys.with_problem(&p0);
     let mut st = initial_state(&sys0, &p0, load_ratio);
     let mut steps = 1;
-    let mut last = match newton::solve(&sys0, &mut st, closure, None, &settings.newton, ws) {
+    let mut last = match newton::solve(&sys0, &mut st, closure, None, &settings.newton, ws, None) {
         Ok(r) => {
             iterations += r.iterations;
             r
@@ -421,7 +489,15 @@ fn solve_level(
         let sys_t = sys.with_problem(&p_try);
         let mut trial = st.clone();
         steps += 1;
-        let r = newton::solve(&sys_t, &mut trial, closure, None, &settings.newton, ws);
+        let r = newton::solve(
+            &sys_t,
+            &mut trial,
+            closure,
+            None,
+            &settings.newton,
+            ws,
+            None,
+        );
         match r {
             Ok(r) => {
                 iterations += r.iterations;
@@ -446,6 +522,7 @@ fn solve_level(
             newton: last,
             continuation_steps: steps,
             iterations,
+            krylov_fallback,
         },
     ))
 }

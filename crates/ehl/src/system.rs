@@ -16,25 +16,7 @@ use faer::MatMut;
 
 use crate::grid::{Grid, elastic_kernel};
 use crate::model::{Fluid, Problem};
-
-/// Σ a_i b_i in four independent accumulators (so the loop vectorises).
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut acc = [0.0; 4];
-    let ca = a.chunks_exact(4);
-    let cb = b.chunks_exact(4);
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    for (x, y) in ca.zip(cb) {
-        for t in 0..4 {
-            acc[t] += x[t] * y[t];
-        }
-    }
-    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    for (x, y) in ra.iter().zip(rb) {
-        s += x * y;
-    }
-    s
-}
+use crate::toeplitz::{Toeplitz, ToeplitzBuffers};
 
 /// The BDF squeeze term S_i = coef · g_i + history_i.
 #[derive(Clone, Copy, Debug)]
@@ -52,6 +34,8 @@ pub(crate) struct System {
     /// The symmetric extension: `sym[OFF + d] = K_|d|` for |d| ≤ N + 2, OFF = N + 2, so
     /// that sums over j read contiguous slices.
     sym: Vec<f64>,
+    /// The same sums by FFT (`None` for rigid bodies).
+    toeplitz: Option<Toeplitz>,
     elastic: bool,
     lambda: f64,
     pub(crate) entrainment: f64,
@@ -109,10 +93,12 @@ impl System {
         let sym = (0..=2 * off)
             .map(|t| kernel[(t as isize - off as isize).unsigned_abs().min(grid.nodes)])
             .collect();
+        let toeplitz = elastic.then(|| Toeplitz::new(&kernel, grid.nodes));
         Self {
             grid,
             kernel,
             sym,
+            toeplitz,
             elastic,
             lambda: problem.lambda(),
             entrainment: problem.options().entrainment,
@@ -135,17 +121,20 @@ impl System {
     /// Elastic deformation at node k = −1 … N−1 into `out[k + 1]` (0 for rigid bodies).
     pub(crate) fn deformation(&self, p: &[f64], out: &mut [f64]) {
         let n = self.grid.nodes;
-        if !self.elastic {
-            out.fill(0.0);
-            return;
-        }
-        let off = n + 2;
-        let pin = &p[1..n - 1];
-        for (slot, o) in out.iter_mut().enumerate().take(n + 1) {
-            // node k = slot − 1; Σ_j K_|j−k| P_j over j = 1 … N−2
-            let start = off + 2 - slot; // index of d = 1 − k
-            let ks = &self.sym[start..start + pin.len()];
-            *o = dot(ks, pin);
+        self.elastic_sums(&p[1..n - 1], out, &mut ToeplitzBuffers::default());
+    }
+
+    /// The influence coefficients K_0 … K_N (all zero for rigid bodies).
+    pub(crate) fn kernel(&self) -> &[f64] {
+        &self.kernel
+    }
+
+    /// Σ_{j=1}^{N−2} K_|k−j| v_{j−1} at the nodes k = −1 … N−1 into `out[k + 1]` by FFT (the
+    /// elastic part of a Jacobian product; 0 for rigid bodies).
+    pub(crate) fn elastic_sums(&self, v: &[f64], out: &mut [f64], b: &mut ToeplitzBuffers) {
+        match &self.toeplitz {
+            Some(t) => t.apply(v, out, b),
+            None => out.fill(0.0),
         }
     }
 
@@ -199,7 +188,7 @@ impl System {
 
     /// Row coefficients of r_i: (∂r_i/∂P_k direct, ∂r_i/∂H_k) for k = i−2, i−1, i, i+1.
     #[inline]
-    fn row_coefficients(
+    pub(crate) fn row_coefficients(
         &self,
         i: usize,
         p: &[f64],

@@ -210,6 +210,7 @@ impl Transient {
             Some(squeeze),
             &self.settings.newton,
             &mut self.ws,
+            None,
         );
         let report = match result {
             Ok(r) => r,

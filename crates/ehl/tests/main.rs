@@ -6,3 +6,4 @@ mod moes;
 mod properties;
 mod squeeze;
 mod table;
+mod twogrid;
