@@ -1,11 +1,13 @@
 //! Costs against the targets of the brief: a steady solve on about 1000 nodes (≤ 20 ms), a
 //! frequency response at 8 frequencies (≤ 100 ms, the linearisation included) and 40 table
-//! evaluations (well under 10 ms). Setup outside the timed closures.
+//! evaluations (well under 10 ms). Setup outside the timed closures. The steady solve is
+//! also timed on the dense-LU path (`LinearSolver::Dense`) for comparison.
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use wheelrail_ehl::{
-    GridSettings, Linearisation, ModelOptions, Problem, SteadySettings, Table, solve_steady,
+    GridSettings, LinearSolver, Linearisation, ModelOptions, Problem, SteadySettings, Table,
+    solve_steady,
 };
 
 fn settings(nodes: usize) -> SteadySettings {
@@ -26,6 +28,14 @@ fn bench(c: &mut Criterion) {
         let s = settings(1001);
         g.bench_function(format!("steady 1001 nodes, {name}"), |b| {
             b.iter(|| solve_steady(black_box(&problem), &s).expect("solves"))
+        });
+        // the dense-LU path on every level, the reference for the default two-grid one
+        let dense = SteadySettings {
+            linear: LinearSolver::Dense,
+            ..s
+        };
+        g.bench_function(format!("steady 1001 nodes dense LU, {name}"), |b| {
+            b.iter(|| solve_steady(black_box(&problem), &dense).expect("solves"))
         });
         let steady = solve_steady(&problem, &s).expect("solves");
         let omegas = [0.05, 0.1, 0.3, 1.0, 2.0, 3.0, 6.0, 10.0];
