@@ -224,6 +224,16 @@ fn solve_levels(
         "continuation.initial_step",
         settings.continuation.initial_step,
     )?;
+    if let LinearSolver::TwoGrid(tg) = settings.linear {
+        positive("linear.tolerance", tg.tolerance)?;
+        at_least("linear.block", tg.block as u64, 1, "at least one row")?;
+        at_least(
+            "linear.max_iterations",
+            u64::from(tg.max_iterations),
+            1,
+            "at least one GMRES iteration",
+        )?;
+    }
     if problem.options().entrainment <= 0.0 {
         return Err(EhlError::NoPressure { load_integral: 0.0 });
     }

@@ -80,3 +80,27 @@ impl Toeplitz {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::elastic_kernel;
+
+    /// The FFT product against the direct sums, on grids with and without padding slack.
+    #[test]
+    fn fft_sums_match_the_direct_ones() {
+        for n in [3usize, 9, 126, 1001] {
+            let kernel = elastic_kernel(0.01, 1.0, n + 1);
+            let v: Vec<f64> = (0..n - 2).map(|j| 1.0 + (0.3 * j as f64).sin()).collect();
+            let mut out = vec![0.0; n + 1];
+            Toeplitz::new(&kernel, n).apply(&v, &mut out, &mut ToeplitzBuffers::default());
+            for (slot, &o) in out.iter().enumerate() {
+                let k = slot as isize - 1;
+                let terms = (1..n - 1).map(|j| kernel[(k - j as isize).unsigned_abs()] * v[j - 1]);
+                let scale: f64 = terms.clone().map(f64::abs).sum();
+                let want: f64 = terms.sum();
+                assert!((o - want).abs() <= 1e-14 * scale, "n {n} slot {slot}");
+            }
+        }
+    }
+}
