@@ -276,34 +276,27 @@ fn a_scenario_with_a_profile_runs_the_whole_chain_and_records_it() {
     ]);
     let out = dir.join("out");
     run_records_profile(&scenario, &out, "synthetic.csv", &analysed);
-    // a grid over σ contradicts a measured σ
-    std::fs::write(
-        &scenario,
-        "[surface]\nprofile = \"synthetic.csv\"\n\n[grid]\nsigma_um = [0.2, 0.4]\n",
-    )
-    .unwrap();
-    let o = wheelrail(&[
-        "run",
-        &scenario.display().to_string(),
-        "--quiet",
-        "--out",
-        &out.display().to_string(),
-        "--force",
-    ]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("grid.sigma_um"), "{}", stderr(&o));
-    // a missing profile names the scenario and the key
-    std::fs::write(&scenario, "[surface]\nprofile = \"missing.csv\"\n").unwrap();
-    let o = wheelrail(&[
-        "run",
-        &scenario.display().to_string(),
-        "--quiet",
-        "--out",
-        &out.display().to_string(),
-        "--force",
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("surface.profile"), "{}", stderr(&o));
+    // a usage error names the key: a grid over σ contradicts a measured σ, and a missing
+    // profile is named with the scenario
+    for (text, key) in [
+        (
+            "[surface]\nprofile = \"synthetic.csv\"\n\n[grid]\nsigma_um = [0.2, 0.4]\n",
+            "grid.sigma_um",
+        ),
+        ("[surface]\nprofile = \"missing.csv\"\n", "surface.profile"),
+    ] {
+        std::fs::write(&scenario, text).unwrap();
+        let o = wheelrail(&[
+            "run",
+            &scenario.display().to_string(),
+            "--quiet",
+            "--out",
+            &out.display().to_string(),
+            "--force",
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        assert!(stderr(&o).contains(key), "{}", stderr(&o));
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -345,6 +345,23 @@ impl System {
     }
 }
 
+/// A smooth Hertz-like pressure with zero ends and a small ripple: a generic point at which the
+/// tests compare Jacobians.
+#[cfg(test)]
+pub(crate) fn trial_pressure(sys: &System) -> Vec<f64> {
+    let n = sys.nodes();
+    (0..n)
+        .map(|i| {
+            let x = sys.grid.x(i as isize);
+            if i == 0 || i == n - 1 {
+                0.0
+            } else {
+                (1.0 - x * x).max(0.0).sqrt() + 0.01 * (1.0 + x.sin())
+            }
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -365,16 +382,7 @@ mod tests {
         let problem = Problem::new(10.0, 6.0, options).expect("valid");
         let n = 41;
         let sys = System::new(&problem, Grid::new(n, -3.0, 1.5), 1.0);
-        let p: Vec<f64> = (0..n)
-            .map(|i| {
-                let x = sys.grid.x(i as isize);
-                if i == 0 || i == n - 1 {
-                    0.0
-                } else {
-                    (1.0 - x * x).max(0.0).sqrt() + 0.01 * (1.0 + x.sin())
-                }
-            })
-            .collect();
+        let p = crate::system::trial_pressure(&sys);
         let h00 = 0.3;
         let hist: Vec<f64> = (0..n).map(|i| 0.1 * (i as f64).cos()).collect();
         let sq = Squeeze {

@@ -439,16 +439,7 @@ mod tests {
         let problem = Problem::new(10.0, 6.0, ModelOptions::default()).expect("valid");
         let n = 41;
         let sys = System::new(&problem, Grid::new(n, -3.0, 1.5), 1.0);
-        let p: Vec<f64> = (0..n)
-            .map(|i| {
-                let x = sys.grid.x(i as isize);
-                if i == 0 || i == n - 1 {
-                    0.0
-                } else {
-                    (1.0 - x * x).max(0.0).sqrt() + 0.01 * (1.0 + x.sin())
-                }
-            })
-            .collect();
+        let p = crate::system::trial_pressure(&sys);
         let mut cav = vec![false; n];
         cav[n - 3] = true;
         cav[n - 5] = true;

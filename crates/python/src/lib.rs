@@ -295,11 +295,19 @@ fn build_scenario(
     compute(py, move || checked.validate().map_err(Failure::from))?;
     if let Some(rel) = scenario.surface.profile.clone() {
         match carried {
-            Some(m) => scenario.surface.measured = Some(m),
-            None => {
+            // the record of this profile's read: its values, not any edited since
+            Some(m) if m.path == rel => {
+                let surface = &mut scenario.surface;
+                (surface.sigma_um, surface.asperity_density_per_m2) =
+                    (m.sigma_um, m.asperity_density_per_m2);
+                surface.asperity_radius_um = m.asperity_radius_um;
+                surface.measured = Some(m);
+            }
+            _ => {
+                let shown = rel.clone();
                 let (cutoff_um, form) = (scenario.surface.cutoff_um, scenario.surface.form.clone());
                 let (sha256, gw) = compute(py, move || {
-                    let path = dir.join(&rel);
+                    let path = dir.join(&shown);
                     let bytes = std::fs::read(&path).map_err(|e| {
                         let m = format!("surface.profile: {}: cannot read: {e}", path.display());
                         Failure::Input(Some("surface.profile".to_owned()), m)
@@ -312,11 +320,10 @@ fn build_scenario(
                     .map_err(|(key, m)| {
                         Failure::Input(
                             Some(format!("surface.{key}")),
-                            format!("surface.{key} {rel}: {m}"),
+                            format!("surface.{key} {shown}: {m}"),
                         )
                     })
                 })?;
-                let rel = scenario.surface.profile.clone().unwrap_or_default();
                 scenario.surface.use_measured(rel, sha256, &gw);
             }
         }

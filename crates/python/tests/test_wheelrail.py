@@ -276,6 +276,13 @@ def test_a_scenario_with_a_profile_uses_the_measured_surface(cli, tmp_path):
     full = wheelrail.scenario(str(toml))
     p.unlink()
     assert wheelrail.run_scenario(full) == py
+    # the record's values win over a σ edited in the dict; a record of another file is not used
+    edited = {**full, "surface": {**full["surface"], "sigma_um": 0.45}}
+    assert wheelrail.run_scenario(edited) == py
+    other = {**full, "surface": {**full["surface"], "profile": "other.csv"}}
+    with pytest.raises(wheelrail.ScenarioError) as e:
+        wheelrail.run_scenario(other)
+    assert e.value.key == "surface.profile"
     with pytest.raises(wheelrail.ScenarioError) as e:
         wheelrail.run_scenario(str(toml))
     assert e.value.key == "surface.profile"
